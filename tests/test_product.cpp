@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 #include <vector>
 
 #include "deprit/kernel/evaluate.hpp"
@@ -385,6 +386,57 @@ TEST_F(ProductTest, LargeProductsEqualSumsOfSmallerProducts) {
   EXPECT_EQ((k40 * f) * (k40 * g), (k40 * k40) * split);
   const Rational K(mpq_class((mpz_class(1) << 90) + 1, mpz_class(7)));
   EXPECT_EQ((K * f) * g, K * split);
+}
+
+TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
+  // Series dense in the exponent of one symbol (cI from 0 to 6, or M from -4 to 4: the
+  // inner symbol of the grouped product, chosen by the kernel from the operands) are
+  // multiplied group by group once a product has more than 2^14 pairs. Splitting f into
+  // pieces of fewer pairs gives the flat product of each piece: f g = Σ f_i g, in every
+  // accumulator tier, on one thread and on two (above 2^18 pairs).
+  RandomSeries gen(1300);
+  auto dense = [&](const std::string& inner, int lo, int hi, int harmonics) {
+    std::vector<TermSpec> terms;
+    const std::vector<std::vector<std::pair<std::string, int>>> outer = {
+        {}, {{"sI", 1}}, {{"sI", -1}, {"n", 1}}, {{"cJ", 1}, {"kappa", 1}}, {{"a1", -2}, {"M", -1}}};
+    for (int a = -harmonics; a <= harmonics; ++a)
+      for (int b = 0; b <= 2; ++b)
+        for (const auto& mono : outer)
+          for (int e = lo; e <= hi; ++e) {
+            if (gen.uniform(0, 5) == 0) continue;  // holes in the dense rows
+            auto powers = mono;
+            powers.push_back({inner, e});
+            terms.push_back(term(S, Rational(gen.uniform(-9, 9), gen.uniform(1, 9)), powers, {a, b, 0}, gen.uniform(0, 1) == 1));
+          }
+    return Series(S, terms);
+  };
+  for (const auto& [inner, lo, hi, harmonics] :
+       {std::tuple<std::string, int, int, int>{"cI", 0, 6, 1}, {"cI", 0, 6, 3}, {"M", -4, 4, 2}}) {
+    const Series f = dense(inner, lo, hi, harmonics), g = dense(inner, lo, hi, 1);
+    ASSERT_GT(f.size() * g.size(), std::size_t(1) << 14);
+    std::vector<std::vector<TermSpec>> chunks((f.size() * g.size() >> 13) + 1);
+    for (std::size_t i = 0; i < f.size(); ++i) chunks[i % chunks.size()].push_back(f.unpack(f.terms()[i]));
+    Series sum(S), split(S);
+    for (const auto& c : chunks) {
+      const Series fi(S, c);
+      ASSERT_LT(fi.size() * g.size(), std::size_t(1) << 14);
+      sum += fi;
+      split += fi * g;
+    }
+    ASSERT_EQ(sum, f);
+    EXPECT_EQ(f * g, split) << inner << " " << harmonics;
+    EXPECT_EQ(g * f, split) << inner << " " << harmonics;
+    EXPECT_EQ(normal_form_violation(f * g), "");
+    const ExactPoint p = random_exact_point(gen);
+    EXPECT_EQ(evaluate_exact_at(f * g, p), evaluate_exact_at(f, p) * evaluate_exact_at(g, p));
+    const Rational k40(std::int64_t(1) << 40), k62((std::int64_t(1) << 62) - 1, 3);
+    EXPECT_EQ((k40 * f) * (k40 * g), (k40 * k40) * split);
+    EXPECT_EQ((k62 * f) * (k62 * g), (k62 * k62) * split);
+    const Rational K(mpq_class((mpz_class(1) << 90) + 1, mpz_class(7)));
+    EXPECT_EQ((K * f) * (K * g), (K * K) * split);
+    const std::vector<ProductTerm> fused = {{&f, &g, Rational(3, 2)}, {&g, &f, Rational(-1, 5)}, {&f, &f, K}};
+    EXPECT_EQ(sum_of_products(fused), Rational(13, 10) * split + K * (f * f));
+  }
 }
 
 TEST_F(ProductTest, HighSinePowersReduceWithLargeBinomials) {

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -303,51 +304,285 @@ void accumulate_rows(const std::vector<IntegerProduct<Tier>>& products, std::siz
 // Below this many pair products a second thread costs more than it saves.
 constexpr std::size_t kParallelPairs = 1u << 18;
 
+std::size_t hardware_threads() { return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8); }
+
+// Runs work(t, first, last) for t = 0, 1, ... over `threads` chunks of [0, units) of about
+// equal weight (weight(u): the pair products of unit u), chunk 0 on the calling thread.
+template <class Weight, class Work>
+void split_work(std::size_t units, std::size_t threads, Weight&& weight, Work&& work) {
+  std::size_t total = 0;
+  for (std::size_t u = 0; u < units; ++u) total += weight(u);
+  std::vector<std::size_t> bounds{0};
+  std::size_t done = 0;
+  for (std::size_t u = 0; u < units; ++u) {
+    done += weight(u);
+    if (done * threads >= total * bounds.size() && bounds.size() < threads) bounds.push_back(u + 1);
+  }
+  bounds.push_back(units);
+  std::vector<std::exception_ptr> errors(bounds.size() - 1);
+  {
+    std::vector<std::jthread> workers;
+    for (std::size_t t = 1; t + 1 < bounds.size(); ++t)
+      workers.emplace_back([&, t] {
+        try {
+          work(t, bounds[t], bounds[t + 1]);
+        } catch (...) {
+          errors[t] = std::current_exception();
+        }
+      });
+    try {
+      work(0, bounds[0], bounds[1]);
+    } catch (...) {
+      errors[0] = std::current_exception();
+    }
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+// The flat form: every pair of terms is one or two hash-map insertions. Rows (terms of
+// some a_k) split across the threads, one map each, merged in a fixed order; integer sums
+// are exact, so the result does not depend on the split.
+template <class Tier>
+void accumulate_flat(const std::vector<IntegerProduct<Tier>>& products, std::size_t pairs, std::size_t sizes,
+                     KeyMap<typename Tier::Acc>& raw) {
+  using Acc = typename Tier::Acc;
+  std::vector<std::size_t> row_width;
+  for (const auto& p : products)
+    for (std::size_t i = 0; i < p.a->size(); ++i) row_width.push_back(p.b->size());
+  const std::size_t threads = pairs < kParallelPairs ? 1 : hardware_threads();
+  std::vector<KeyMap<Acc>> maps;
+  for (std::size_t t = 1; t < threads; ++t) maps.emplace_back(std::min(2 * pairs / threads, 4 * sizes + 64));
+  split_work(
+      row_width.size(), threads, [&](std::size_t r) { return row_width[r]; },
+      [&](std::size_t t, std::size_t first, std::size_t last) {
+        accumulate_rows(products, first, last, t == 0 ? raw : maps[t - 1]);
+      });
+  for (auto& m : maps) m.for_each([&](const Key& k, Acc& v) { Tier::addmul(raw[k], v, typename Tier::Num(1), +1); });
+}
+
+// The grouped form (after the recursive sparse-dense representation of TRIP): the terms of
+// each operand are grouped by everything but the exponent of one symbol, the inner symbol.
+// A pair of groups costs one hash-map look-up per argument (sum and difference), for the
+// row of the product's outer key; its pairs of terms accumulate into that dense row,
+// indexed by the sum of their inner exponents. The Poisson series of a perturbation theory
+// are dense polynomials in a few symbols (here the cosines of the inclinations), so this
+// replaces most insertions by contiguous multiply-adds.
+struct InnerSymbol {
+  std::size_t word = 0, digit = 0;
+  std::int64_t weight = 0;
+  explicit InnerSymbol(std::size_t symbol)
+      : word(symbol / kDigitsPerWord), digit(symbol % kDigitsPerWord), weight(digit_weight(digit)) {}
+  int exponent(const Key& k) const { return unpack_word(k.mono[word])[digit]; }
+  Key outer(const Key& k, int e) const {
+    Key o = k;
+    o.mono[word] -= e * weight;
+    return o;
+  }
+};
+
+struct Groups {
+  std::vector<Key> outer;           // per group
+  std::vector<std::uint32_t> begin;  // group g is entries [begin[g], begin[g + 1])
+  std::vector<std::uint32_t> term;   // per entry: the term's index in the series
+  std::vector<int> exponent;         // per entry: inner exponent − min_exponent
+  int min_exponent = 0, max_exponent = 0;
+  std::size_t groups() const { return outer.size(); }
+  std::size_t size(std::size_t g) const { return begin[g + 1] - begin[g]; }
+};
+
+Groups group_terms(const Series& s, const InnerSymbol& x) {
+  const auto& terms = s.terms();
+  std::vector<std::pair<Key, int>> split(terms.size());
+  std::vector<std::uint32_t> order(terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const int e = x.exponent(terms[i].key);
+    split[i] = {x.outer(terms[i].key, e), e};
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
+    if (!(split[i].first == split[j].first)) return split[i].first < split[j].first;
+    return split[i].second < split[j].second;
+  });
+  Groups g;
+  g.min_exponent = terms.empty() ? 0 : split[order[0]].second;
+  g.max_exponent = g.min_exponent;
+  for (const auto& [k, e] : split) {
+    g.min_exponent = std::min(g.min_exponent, e);
+    g.max_exponent = std::max(g.max_exponent, e);
+  }
+  for (std::size_t n = 0; n < order.size(); ++n) {
+    const auto& [k, e] = split[order[n]];
+    if (n == 0 || !(k == g.outer.back())) {
+      g.outer.push_back(k);
+      g.begin.push_back(static_cast<std::uint32_t>(n));
+    }
+    g.term.push_back(order[n]);
+    g.exponent.push_back(e - g.min_exponent);
+  }
+  g.begin.push_back(static_cast<std::uint32_t>(order.size()));
+  return g;
+}
+
+// The average group size of s (from a sample of its terms) when grouped by each symbol.
+std::vector<double> group_sizes(const Series& s, std::size_t symbol_count) {
+  const auto& terms = s.terms();
+  const std::size_t stride = std::max<std::size_t>(1, terms.size() / 2048);
+  std::vector<double> sizes(symbol_count, 1.0);
+  for (std::size_t x = 0; x < symbol_count; ++x) {
+    const InnerSymbol inner(x);
+    KeyMap<char> seen(terms.size() / stride + 1);
+    std::size_t sampled = 0;
+    for (std::size_t i = 0; i < terms.size(); i += stride, ++sampled)
+      seen[inner.outer(terms[i].key, inner.exponent(terms[i].key))] = 1;
+    if (sampled != 0) sizes[x] = static_cast<double>(sampled) / static_cast<double>(seen.size());
+  }
+  return sizes;
+}
+
+// Below this many pair products grouping the operands costs more than it saves; and a
+// symbol is worth grouping by only if it makes pairs of groups of at least this many pairs.
+constexpr std::size_t kGroupedPairs = 1u << 14;
+constexpr double kMinPairsPerGroupPair = 6.0;
+
+// The inner symbol for a fused sum, chosen on its largest operands; none if no symbol
+// gives large enough groups.
+std::optional<InnerSymbol> choose_inner_symbol(std::span<const ProductTerm> terms, std::size_t symbol_count) {
+  const Series* a = terms[0].a;
+  const Series* b = terms[0].b;
+  for (const auto& t : terms) {
+    if (t.a->size() > a->size()) a = t.a;
+    if (t.b->size() > b->size()) b = t.b;
+  }
+  const auto ga = group_sizes(*a, symbol_count), gb = group_sizes(*b, symbol_count);
+  std::size_t best = 0;
+  for (std::size_t x = 1; x < symbol_count; ++x)
+    if (ga[x] * gb[x] > ga[best] * gb[best]) best = x;
+  if (symbol_count == 0 || ga[best] * gb[best] < kMinPairsPerGroupPair) return std::nullopt;
+  return InnerSymbol(best);
+}
+
+// Dense rows of accumulators, one per outer key, `width` inner exponents each.
+template <class Acc>
+class Rows {
+ public:
+  Rows(std::size_t width, std::size_t expected) : width_(width), index_(expected) {}
+  Acc* row(const Key& outer) {
+    std::uint32_t& r = index_[outer];
+    if (r == 0) {
+      cells_.resize(cells_.size() + width_);
+      r = static_cast<std::uint32_t>(cells_.size() / width_);
+    }
+    return cells_.data() + (r - 1) * width_;
+  }
+  template <class F>
+  void for_each(F&& f) {
+    index_.for_each([&](const Key& k, std::uint32_t r) { f(k, cells_.data() + (r - 1) * width_); });
+  }
+  std::size_t width() const { return width_; }
+
+ private:
+  std::size_t width_;
+  KeyMap<std::uint32_t> index_;  // outer key → 1 + its row
+  std::vector<Acc> cells_;
+};
+
+template <class Tier>
+void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const InnerSymbol& inner,
+                        std::size_t sizes, KeyMap<typename Tier::Acc>& raw) {
+  using Acc = typename Tier::Acc;
+  using Num = typename Tier::Num;
+  // One grouping per distinct operand (the derivatives of one entry enter several products).
+  std::vector<const Series*> operands;
+  for (const auto& p : products) {
+    operands.push_back(p.a);
+    operands.push_back(p.b);
+  }
+  std::sort(operands.begin(), operands.end());
+  operands.erase(std::unique(operands.begin(), operands.end()), operands.end());
+  std::vector<Groups> grouped;
+  for (const Series* s : operands) grouped.push_back(group_terms(*s, inner));
+  auto groups_of = [&](const Series* s) -> const Groups& {
+    return grouped[static_cast<std::size_t>(std::lower_bound(operands.begin(), operands.end(), s) - operands.begin())];
+  };
+  int lo = INT32_MAX, hi = INT32_MIN;
+  struct Unit {
+    std::size_t product, group, pairs;
+  };
+  std::vector<Unit> units;
+  std::size_t pairs = 0;
+  for (std::size_t p = 0; p < products.size(); ++p) {
+    const Groups& A = groups_of(products[p].a);
+    const Groups& B = groups_of(products[p].b);
+    lo = std::min(lo, A.min_exponent + B.min_exponent);
+    hi = std::max(hi, A.max_exponent + B.max_exponent);
+    for (std::size_t g = 0; g < A.groups(); ++g) units.push_back({p, g, A.size(g) * B.term.size()});
+    pairs += products[p].a->size() * products[p].b->size();
+  }
+  const std::size_t width = static_cast<std::size_t>(hi - lo) + 1;
+  const std::size_t threads = pairs < kParallelPairs ? 1 : hardware_threads();
+  const std::size_t expected = std::min(2 * pairs, 4 * sizes + 64) / width + 16;
+  std::vector<Rows<Acc>> rows;
+  for (std::size_t t = 0; t < threads; ++t) rows.emplace_back(width, expected / threads + 16);
+
+  split_work(
+      units.size(), threads, [&](std::size_t u) { return units[u].pairs; },
+      [&](std::size_t t, std::size_t first, std::size_t last) {
+        Rows<Acc>& out = rows[t];
+        std::vector<Num> nb;
+        std::vector<Acc> ca;
+        std::size_t current = SIZE_MAX;
+        for (std::size_t u = first; u < last; ++u) {
+          const auto& prod = products[units[u].product];
+          const Groups& A = groups_of(prod.a);
+          const Groups& B = groups_of(prod.b);
+          if (units[u].product != current) {  // b's numerators in group order
+            current = units[u].product;
+            nb.resize(B.term.size());
+            for (std::size_t k = 0; k < B.term.size(); ++k) nb[k] = prod.nb[B.term[k]];
+          }
+          const std::size_t g = units[u].group;
+          const std::size_t base = static_cast<std::size_t>(A.min_exponent + B.min_exponent - lo);
+          ca.clear();
+          for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) ca.push_back(Tier::mul(prod.na[A.term[i]], prod.scale));
+          for (std::size_t h = 0; h < B.groups(); ++h)
+            pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
+              Acc* row = out.row(k);
+              for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
+                Acc* r = row + base + static_cast<std::size_t>(A.exponent[i]);
+                const Acc& x = ca[i - A.begin[g]];
+                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j)
+                  Tier::addmul(r[B.exponent[j]], x, nb[j], sign);
+              }
+            });
+        }
+      });
+  for (std::size_t t = 1; t < threads; ++t)
+    rows[t].for_each([&](const Key& k, Acc* src) {
+      Acc* dst = rows[0].row(k);
+      for (std::size_t e = 0; e < width; ++e)
+        if (src[e] != 0) Tier::addmul(dst[e], src[e], Num(1), +1);
+    });
+  rows[0].for_each([&](const Key& k, Acc* row) {
+    for (std::size_t e = 0; e < width; ++e)
+      if (row[e] != 0) raw[inner.outer(k, -(lo + static_cast<int>(e)))] = std::move(row[e]);
+  });
+}
+
 template <class Tier>
 std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, const typename Tier::Acc& D,
-                             const std::vector<CirclePair>& circles) {
+                             const std::vector<CirclePair>& circles, const std::optional<InnerSymbol>& inner) {
   using Acc = typename Tier::Acc;
-  std::size_t pairs = 0, sizes = 0, rows = 0;
+  std::size_t pairs = 0, sizes = 0;
   for (const auto& p : products) {
     pairs += p.a->size() * p.b->size();
     sizes += p.a->size() + p.b->size();
-    rows += p.a->size();
   }
   KeyMap<Acc> raw(std::min(2 * pairs, 4 * sizes + 64));
-  const std::size_t threads =
-      pairs < kParallelPairs ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
-  if (threads == 1) {
-    accumulate_rows(products, 0, rows, raw);
-  } else {
-    // Rows split into chunks of about equal pair counts, one map per thread, merged in
-    // a fixed order. Integer sums are exact, so the result does not depend on the split.
-    std::vector<std::size_t> bounds{0};
-    std::size_t row = 0, done = 0;
-    for (const auto& p : products)
-      for (std::size_t i = 0; i < p.a->size(); ++i, ++row) {
-        done += p.b->size();
-        if (done * threads >= pairs * bounds.size() && bounds.size() < threads) bounds.push_back(row + 1);
-      }
-    bounds.push_back(rows);
-    std::vector<KeyMap<Acc>> maps;
-    for (std::size_t t = 1; t + 1 < bounds.size(); ++t) maps.emplace_back(std::min(2 * pairs / threads, 4 * sizes + 64));
-    std::vector<std::exception_ptr> errors(maps.size());
-    {
-      std::vector<std::jthread> workers;
-      for (std::size_t t = 0; t < maps.size(); ++t)
-        workers.emplace_back([&, t] {
-          try {
-            accumulate_rows(products, bounds[t + 1], bounds[t + 2], maps[t]);
-          } catch (...) {
-            errors[t] = std::current_exception();
-          }
-        });
-      accumulate_rows(products, bounds[0], bounds[1], raw);
-    }
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
-    for (auto& m : maps) m.for_each([&](const Key& k, Acc& v) { Tier::addmul(raw[k], v, typename Tier::Num(1), +1); });
-  }
+  if (inner)
+    accumulate_grouped(products, *inner, sizes, raw);
+  else
+    accumulate_flat(products, pairs, sizes, raw);
   if (circles.empty()) return collect(raw, [&](const Acc& v) { return Tier::ratio(v, D); });
   KeyMap<Acc> reduced(raw.size() * 2);
   raw.for_each([&](const Key& k, Acc& v) {
@@ -452,7 +687,12 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
   return true;
 }
 
-std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const std::vector<CirclePair>& circles) {
+std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {
+  const auto& circles = symbols.circle_pairs();
+  std::size_t pairs = 0;
+  for (const auto& t : terms) pairs += t.a->size() * t.b->size();
+  const std::optional<InnerSymbol> inner =
+      pairs < kGroupedPairs ? std::nullopt : choose_inner_symbol(terms, symbols.symbol_count());
   try {
     std::int64_t D;
     auto small = small_form(terms, D);
@@ -460,11 +700,11 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const std::vecto
     if (bits > 128) throw Overflow{};
     try {
       if (bits > 64) throw Overflow{};
-      return accumulate<Int64Tier>(small, D, circles);
+      return accumulate<Int64Tier>(small, D, circles, inner);
     } catch (const Overflow&) {
       std::vector<IntegerProduct<Int128Tier>> wide;
       for (auto& p : small) wide.push_back({p.a, p.b, std::move(p.na), std::move(p.nb), p.scale});
-      return accumulate<Int128Tier>(wide, D, circles);
+      return accumulate<Int128Tier>(wide, D, circles, inner);
     }
   } catch (const Overflow&) {
     mpz_class D;
@@ -472,10 +712,10 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const std::vecto
     std::vector<IntegerProduct<Int256Tier>> wide;
     Wide wide_D;
     if (wide_form(big, D, wide, wide_D)) try {
-        return accumulate<Int256Tier>(wide, wide_D, circles);
+        return accumulate<Int256Tier>(wide, wide_D, circles, inner);
       } catch (const Overflow&) {
       }
-    return accumulate<BigTier>(big, D, circles);
+    return accumulate<BigTier>(big, D, circles, inner);
   }
 }
 }  // namespace
@@ -492,7 +732,7 @@ Series sum_of_products(std::span<const ProductTerm> terms) {
     live.push_back(t);
   }
   if (live.empty()) return Series(symbols);
-  return Series::from_canonical(symbols, sum_terms(live, symbols->circle_pairs()));
+  return Series::from_canonical(symbols, sum_terms(live, *symbols));
 }
 
 Series operator*(const Series& a, const Series& b) {

@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include "canonical.hpp"
 
@@ -261,6 +262,83 @@ struct Int256Tier {
     add_to(acc, negative_product ? negate(p) : p);
   }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(to_mpz(v), to_mpz(d))); }
+};
+
+// Multiply-accumulate policies of the grouped product: operands prepared once per row or
+// column, then acc ± a·b per pair.
+template <class Tier>
+struct CheckedMac {
+  using A = typename Tier::Acc;
+  using B = typename Tier::Num;
+  static const A& prepare_a(const A& a) { return a; }
+  static const B& prepare_b(const B& b) { return b; }
+  static void mac(A& acc, const A& a, const B& b, int sign) { Tier::addmul(acc, a, b, sign); }
+};
+
+int bit_length(uint128 x) {
+  int n = 0;
+  for (; x != 0; x >>= 1) ++n;
+  return n;
+}
+template <class V>
+int max_bits(const std::vector<V>& v) {
+  int b = 0;
+  for (const auto& x : v) b = std::max(b, bit_length(magnitude(x)));
+  return b;
+}
+
+// 256-bit accumulation of |a|·|b| (a of XL limbs, b of YL) with the sign applied by adding
+// or subtracting, for sums known not to overflow (see accumulate_grouped).
+template <std::size_t XL, std::size_t YL>
+struct UncheckedWideMac {
+  struct A {
+    std::array<std::uint64_t, XL> w;
+    bool negative;
+  };
+  struct B {
+    std::array<std::uint64_t, YL> w;
+    bool negative;
+  };
+  static A prepare_a(const Wide& x) {
+    const Wide m = x.negative() ? negate(x) : x;
+    A a{{}, x.negative()};
+    std::copy(m.w.begin(), m.w.begin() + XL, a.w.begin());
+    return a;
+  }
+  static B prepare_b(int128 y) {
+    const uint128 m = magnitude(y);
+    B b{{}, y < 0};
+    b.w[0] = static_cast<std::uint64_t>(m);
+    if constexpr (YL > 1) b.w[1] = static_cast<std::uint64_t>(m >> 64);
+    return b;
+  }
+  static void mac(Wide& acc, const A& a, const B& b, int sign) {
+    std::uint64_t p[4] = {0, 0, 0, 0};
+    for (std::size_t j = 0; j < YL; ++j) {
+      std::uint64_t carry = 0;
+      for (std::size_t i = 0; i < XL && i + j < 4; ++i) {
+        const uint128 t = static_cast<uint128>(a.w[i]) * b.w[j] + p[i + j] + carry;
+        p[i + j] = static_cast<std::uint64_t>(t);
+        carry = static_cast<std::uint64_t>(t >> 64);
+      }
+      if (XL + j < 4) p[XL + j] = carry;
+    }
+    if ((a.negative != b.negative) != (sign < 0)) {
+      unsigned char borrow = 0;
+      for (std::size_t i = 0; i < 4; ++i) {
+        const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - borrow;
+        acc.w[i] = static_cast<std::uint64_t>(t);
+        borrow = static_cast<unsigned char>((t >> 64) != 0);
+      }
+    } else {
+      unsigned char carry = 0;
+      for (std::size_t i = 0; i < 4; ++i) {
+        const uint128 t = static_cast<uint128>(acc.w[i]) + p[i] + carry;
+        acc.w[i] = static_cast<std::uint64_t>(t);
+        carry = static_cast<unsigned char>(t >> 64);
+      }
+    }
+  }
 };
 
 // One product factor·a·b of a fused sum with integer numerators over a common
@@ -525,38 +603,64 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
   std::vector<Rows<Acc>> rows;
   for (std::size_t t = 0; t < threads; ++t) rows.emplace_back(width, expected / threads + 16);
 
-  split_work(
-      units.size(), threads, [&](std::size_t u) { return units[u].pairs; },
-      [&](std::size_t t, std::size_t first, std::size_t last) {
-        Rows<Acc>& out = rows[t];
-        std::vector<Num> nb;
-        std::vector<Acc> ca;
-        std::size_t current = SIZE_MAX;
-        for (std::size_t u = first; u < last; ++u) {
-          const auto& prod = products[units[u].product];
-          const Groups& A = groups_of(prod.a);
-          const Groups& B = groups_of(prod.b);
-          if (units[u].product != current) {  // b's numerators in group order
-            current = units[u].product;
-            nb.resize(B.term.size());
-            for (std::size_t k = 0; k < B.term.size(); ++k) nb[k] = prod.nb[B.term[k]];
+  auto run = [&](auto mac) {
+    using Mac = decltype(mac);
+    split_work(
+        units.size(), threads, [&](std::size_t u) { return units[u].pairs; },
+        [&](std::size_t t, std::size_t first, std::size_t last) {
+          Rows<Acc>& out = rows[t];
+          std::vector<typename Mac::B> nb;
+          std::vector<typename Mac::A> ca;
+          std::size_t current = SIZE_MAX;
+          for (std::size_t u = first; u < last; ++u) {
+            const auto& prod = products[units[u].product];
+            const Groups& A = groups_of(prod.a);
+            const Groups& B = groups_of(prod.b);
+            if (units[u].product != current) {  // b's numerators in group order
+              current = units[u].product;
+              nb.resize(B.term.size());
+              for (std::size_t k = 0; k < B.term.size(); ++k) nb[k] = Mac::prepare_b(prod.nb[B.term[k]]);
+            }
+            const std::size_t g = units[u].group;
+            const std::size_t base = static_cast<std::size_t>(A.min_exponent + B.min_exponent - lo);
+            ca.clear();
+            for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i)
+              ca.push_back(Mac::prepare_a(Tier::mul(prod.na[A.term[i]], prod.scale)));
+            for (std::size_t h = 0; h < B.groups(); ++h)
+              pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
+                Acc* row = out.row(k);
+                for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
+                  Acc* r = row + base + static_cast<std::size_t>(A.exponent[i]);
+                  const auto& x = ca[i - A.begin[g]];
+                  for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j]], x, nb[j], sign);
+                }
+              });
           }
-          const std::size_t g = units[u].group;
-          const std::size_t base = static_cast<std::size_t>(A.min_exponent + B.min_exponent - lo);
-          ca.clear();
-          for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) ca.push_back(Tier::mul(prod.na[A.term[i]], prod.scale));
-          for (std::size_t h = 0; h < B.groups(); ++h)
-            pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
-              Acc* row = out.row(k);
-              for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
-                Acc* r = row + base + static_cast<std::size_t>(A.exponent[i]);
-                const Acc& x = ca[i - A.begin[g]];
-                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j)
-                  Tier::addmul(r[B.exponent[j]], x, nb[j], sign);
-              }
-            });
-        }
-      });
+        });
+  };
+  if constexpr (std::is_same_v<Tier, Int256Tier>) {
+    // The 256-bit accumulations cannot overflow when every |a_i·scale|·|b_j|, times the
+    // number of pairs, is below 2^255: then the limbs are multiplied without any check.
+    int bits_a = 0, bits_b = 0;
+    for (const auto& p : products) {
+      bits_a = std::max(bits_a, max_bits(p.na) + bit_length(magnitude(p.scale)));
+      bits_b = std::max(bits_b, max_bits(p.nb));
+    }
+    const int bits_pairs = bit_length(static_cast<uint128>(pairs));
+    if (bits_a + bits_b + bits_pairs + 1 <= 255 && bits_b <= 128) {
+      const bool narrow_b = bits_b <= 64;
+      if (bits_a <= 128)
+        narrow_b ? run(UncheckedWideMac<2, 1>{}) : run(UncheckedWideMac<2, 2>{});
+      else if (bits_a <= 192)
+        narrow_b ? run(UncheckedWideMac<3, 1>{}) : run(UncheckedWideMac<3, 2>{});
+      else
+        narrow_b ? run(UncheckedWideMac<4, 1>{}) : run(UncheckedWideMac<4, 2>{});
+    } else {
+      run(CheckedMac<Tier>{});
+    }
+  } else {
+    run(CheckedMac<Tier>{});
+  }
   for (std::size_t t = 1; t < threads; ++t)
     rows[t].for_each([&](const Key& k, Acc* src) {
       Acc* dst = rows[0].row(k);

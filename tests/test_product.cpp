@@ -436,6 +436,19 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     EXPECT_EQ((K * f) * (K * g), (K * K) * split);
     const std::vector<ProductTerm> fused = {{&f, &g, Rational(3, 2)}, {&g, &f, Rational(-1, 5)}, {&f, &f, K}};
     EXPECT_EQ(sum_of_products(fused), Rational(13, 10) * split + K * (f * f));
+    // 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of a about 2^100, times the
+    // factor's 1 to 2^100; of b 1 to 2^60), and one whose bound exceeds 2^255 (checked
+    // accumulation, overflowing to GMP).
+    auto big = [](int bits, int offset, int den) { return Rational(mpq_class((mpz_class(1) << bits) + offset, den)); };
+    for (const auto& [sa, sb, factor] : {std::tuple{big(100, 3, 5), big(30, 1, 1), Rational(1)},
+                                         std::tuple{big(100, 3, 5), big(30, 1, 1), big(40, 7, 3)},
+                                         std::tuple{big(100, 3, 5), big(60, -1, 1), big(40, 7, 3)},
+                                         std::tuple{big(100, 3, 5), Rational(1), big(100, 1, 1)},
+                                         std::tuple{big(100, 3, 5), big(60, -1, 1), big(80, 1, 1)}}) {
+      const Series fa = sa * f, gb = sb * g;
+      const std::vector<ProductTerm> scaled = {{&fa, &gb, factor}};
+      EXPECT_EQ(sum_of_products(scaled), (sa * sb * factor) * split) << inner << " " << harmonics;
+    }
   }
 }
 

@@ -2,7 +2,11 @@
 // the Lie transform and the transformation equations (internal to the engine).
 #pragma once
 
+#include <algorithm>
+#include <atomic>
 #include <deque>
+#include <exception>
+#include <thread>
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -25,16 +29,47 @@ inline Rational choose(int n, int k) {
 class Triangle {
  public:
   using FirstBracket = std::function<Series(const Series& W)>;
-  Triangle(const PhaseSpace& space, const std::vector<Series>& W, FirstBracket first_bracket = {})
-      : space_(space), W_(W), first_bracket_(std::move(first_bracket)) {}
+  // threads: how many entries of a diagonal are computed at once (1 where the caller
+  // already runs several triangles side by side).
+  Triangle(const PhaseSpace& space, const std::vector<Series>& W, FirstBracket first_bracket = {},
+           std::size_t threads = 1)
+      : space_(space), W_(W), first_bracket_(std::move(first_bracket)), threads_(std::max<std::size_t>(threads, 1)) {}
 
   // Appends input H^{(0)}_n and computes the rest of diagonal n with the generator terms
-  // known so far.
+  // known so far. Entry (i, j) is T[i−1][j+1] plus brackets of entries of earlier
+  // diagonals: the brackets of the whole diagonal are independent and run concurrently,
+  // then the chain of sums climbs the diagonal.
   void extend(Series input) {
     const int n = static_cast<int>(T_.size());
     T_.emplace_back();
     T_[0].emplace_back(std::move(input), space_);
-    for (int i = 1; i <= n; ++i) T_[static_cast<std::size_t>(i)].emplace_back(entry(i, n - i), space_);
+    for (std::size_t k = 0; k < std::min<std::size_t>(W_.size(), static_cast<std::size_t>(n)); ++k) generator(k);
+    std::vector<Series> sums(static_cast<std::size_t>(n) + 1, Series(space_.symbols()));
+    std::atomic<int> next{1};
+    std::vector<std::exception_ptr> errors(threads_);
+    auto work = [&](std::size_t t) {
+      try {
+        for (int i = next++; i <= n; i = next++) sums[static_cast<std::size_t>(i)] = brackets(i, n - i);
+      } catch (...) {
+        errors[t] = std::current_exception();
+        next = n + 1;
+      }
+    };
+    {
+      std::vector<std::jthread> workers;
+      for (std::size_t t = 1; t < std::min<std::size_t>(threads_, static_cast<std::size_t>(n)); ++t)
+        workers.emplace_back(work, t);
+      work(0);
+    }
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (int i = 1; i <= n; ++i) {
+      const auto row = static_cast<std::size_t>(i);
+      Series e = T_[row - 1][static_cast<std::size_t>(n - i + 1)].series() + sums[row];
+      if (i == 1 && first_bracket_ && static_cast<std::size_t>(n - 1) < W_.size())
+        e += first_bracket_(W_[static_cast<std::size_t>(n - 1)]);  // C(n − 1, n − 1) = 1
+      T_[row].emplace_back(std::move(e), space_);
+    }
   }
   // Adds c to the entries T[i][n−i] of the last diagonal for i >= from_row: a change of
   // the unknown that enters that diagonal at row from_row is carried up it unchanged.
@@ -54,24 +89,22 @@ class Triangle {
     return W_gradients_[k];
   }
 
-  Series entry(int i, int j) const {
+  // Σ_k C(j, k) {T[i−1][j−k], W_k} over the generator terms known so far, except the
+  // first bracket {ξ, W_j} of a coordinate (added by extend).
+  Series brackets(int i, int j) const {
     const auto& prev = T_[static_cast<std::size_t>(i - 1)];
-    Series e = prev[static_cast<std::size_t>(j + 1)].series();
-    std::vector<GradientBracket> brackets;
+    std::vector<GradientBracket> terms;
     for (int k = 0; k <= j && static_cast<std::size_t>(k) < W_.size(); ++k) {
-      if (i == 1 && j - k == 0 && first_bracket_) {
-        e += first_bracket_(W_[static_cast<std::size_t>(k)]) * choose(j, k);
-        continue;
-      }
-      brackets.push_back({&prev[static_cast<std::size_t>(j - k)], &generator(static_cast<std::size_t>(k)), choose(j, k)});
+      if (i == 1 && j - k == 0 && first_bracket_) continue;
+      terms.push_back({&prev[static_cast<std::size_t>(j - k)], &generator(static_cast<std::size_t>(k)), choose(j, k)});
     }
-    if (!brackets.empty()) e += bracket_sum(brackets, space_);
-    return e;
+    return terms.empty() ? Series(space_.symbols()) : bracket_sum(terms, space_);
   }
 
   const PhaseSpace& space_;
   const std::vector<Series>& W_;
   FirstBracket first_bracket_;
+  std::size_t threads_;
   std::vector<std::deque<Gradient>> T_;  // deques: entries keep their addresses
   mutable std::deque<Gradient> W_gradients_;
 };

@@ -169,17 +169,23 @@ Series poisson_bracket(const Series& f, const Series& g, const PhaseSpace& space
 }
 
 Gradient::Gradient(Series f, const PhaseSpace& space)
-    : f_(std::move(f)), space_(&space), dq_(space.pairs().size()), dp_(space.pairs().size()) {
+    : f_(std::move(f)),
+      space_(&space),
+      dq_(space.pairs().size()),
+      dp_(space.pairs().size()),
+      once_(new std::once_flag[2 * space.pairs().size()]) {
   require_same_symbols(f_, Series(space.symbols()));
 }
 
 const Series& Gradient::dq(std::size_t pair) const {
-  if (!dq_.at(pair)) dq_[pair] = partial_angle(f_, space_->pairs()[pair].angle);
+  if (pair >= dq_.size()) throw std::out_of_range("Gradient::dq: no such canonical pair");
+  std::call_once(once_[2 * pair], [&] { dq_[pair] = partial_angle(f_, space_->pairs()[pair].angle); });
   return *dq_[pair];
 }
 
 const Series& Gradient::dp(std::size_t pair) const {
-  if (!dp_.at(pair)) dp_[pair] = partial_momentum(f_, space_->pairs()[pair].momentum, *space_);
+  if (pair >= dp_.size()) throw std::out_of_range("Gradient::dp: no such canonical pair");
+  std::call_once(once_[2 * pair + 1], [&] { dp_[pair] = partial_momentum(f_, space_->pairs()[pair].momentum, *space_); });
   return *dp_[pair];
 }
 

@@ -3,6 +3,8 @@
 // antiderivatives over an angle.
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -61,6 +63,7 @@ Series poisson_bracket(const Series& f, const Series& g, const PhaseSpace& space
 // The partial derivatives of one series along the canonical pairs, each computed on first
 // use and kept: a series that enters many brackets (a generator term, an entry of Deprit's
 // triangle) is differentiated once. Holds its own copy of the series.
+// Its derivatives are computed on first use, once even when several threads ask at once.
 class Gradient {
  public:
   Gradient(Series f, const PhaseSpace& space);
@@ -71,6 +74,7 @@ class Gradient {
   Series f_;
   const PhaseSpace* space_;
   mutable std::vector<std::optional<Series>> dq_, dp_;
+  std::unique_ptr<std::once_flag[]> once_;  // dq of pair k: once_[2k]; dp: once_[2k + 1]
 };
 
 // Σ factor_k {f_k, g_k} over gradients, all products accumulated in one pass.

@@ -197,6 +197,38 @@ TEST(Rational, ArithmeticAgainstMpqOracle) {
   }
 }
 
+TEST(Rational, FractionsOfWideIntegersAgainstMpq) {
+  // Rational::fraction(n, d) reduces by gcd(n, d): for a denominator below 2^63 (the common
+  // denominator of a product) by one 128-bit remainder and a binary gcd, otherwise by
+  // Euclid's 128-bit algorithm. Numerators of up to 126 bits, denominators with shared
+  // powers of 2, 3, 5, 7 and of either size.
+  std::mt19937_64 rng(2026121501);
+  auto to_mpz = [](int128 v) {
+    const bool negative = v < 0;
+    const deprit::uint128 m = negative ? deprit::uint128(0) - static_cast<deprit::uint128>(v) : static_cast<deprit::uint128>(v);
+    mpz_class z = mpz_class(static_cast<unsigned long>(m >> 64));
+    z <<= 64;
+    z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
+    return negative ? mpz_class(-z) : z;
+  };
+  for (int iter = 0; iter < 3000; ++iter) {
+    int128 common = 1;
+    for (int p : {2, 3, 5, 7})
+      for (int k = static_cast<int>(rng() % 9); k > 0; --k) common *= p;
+    const int shift_n = static_cast<int>(rng() % 100), shift_d = static_cast<int>(rng() % (iter % 2 ? 30 : 80));
+    int128 n = static_cast<int128>(rng() >> (rng() % 60)) << (shift_n % 60);
+    n = n * common;
+    if (rng() % 2) n = -n;
+    int128 d = static_cast<int128>((rng() >> (rng() % 63)) | 1) << (shift_d % 40);
+    d = d * common;
+    if (rng() % 7 == 0) d = -d;
+    if (rng() % 11 == 0) n = 0;
+    mpq_class expected(to_mpz(n), to_mpz(d));
+    expected.canonicalize();
+    ASSERT_TRUE(Matches(Rational::fraction(n, d), expected)) << expected.get_str();
+  }
+}
+
 TEST(Rational, SameDenominatorAndCancellingSums) {
   // Values with equal denominators and sums that cancel exactly (fast paths).
   IntegerSource src(77);

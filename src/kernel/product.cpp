@@ -32,51 +32,77 @@ using detail::KeyMap;
 
 struct Overflow {};
 
+// The extreme exponents and multipliers of a series' terms.
+struct Extremes {
+  Digits lo{}, hi{};
+  std::array<int, kMaxAngles> multiplier{};
+};
+
+// Each distinct packed word is unpacked once: a series has far fewer distinct words in
+// each position (monomials in a few symbols, a few arguments) than terms.
+Extremes extremes_of(const Series& s) {
+  const auto& syms = *s.symbols();
+  const std::size_t ns = syms.symbol_count(), na = syms.angle_count();
+  Extremes x;
+  std::array<std::vector<std::int64_t>, kMonomialWords + 1> words;
+  for (auto& w : words) w.reserve(s.size());
+  for (const auto& t : s.terms()) {
+    for (std::size_t w = 0; w < kMonomialWords; ++w) words[w].push_back(t.key.mono[w]);
+    words[kMonomialWords].push_back(t.key.argument());
+  }
+  for (auto& w : words) {
+    std::sort(w.begin(), w.end());
+    w.erase(std::unique(w.begin(), w.end()), w.end());
+  }
+  for (std::size_t w = 0; w < kMonomialWords; ++w)
+    for (std::int64_t v : words[w]) {
+      const auto d = unpack_word(v);
+      for (std::size_t i = 0; i < kDigitsPerWord && w * kDigitsPerWord + i < ns; ++i) {
+        x.lo[w * kDigitsPerWord + i] = std::min(x.lo[w * kDigitsPerWord + i], d[i]);
+        x.hi[w * kDigitsPerWord + i] = std::max(x.hi[w * kDigitsPerWord + i], d[i]);
+      }
+    }
+  for (std::int64_t v : words[kMonomialWords]) {
+    const auto m = unpack_word(v);
+    for (std::size_t j = 0; j < na; ++j) x.multiplier[j] = std::max(x.multiplier[j], std::abs(m[j]));
+  }
+  return x;
+}
+
 // Throws std::overflow_error when some exponent or multiplier of the product could
 // leave the packed digit range.
-void check_product_range(const Series& a, const Series& b) {
-  const auto& syms = *a.symbols();
-  const std::size_t ns = syms.symbol_count(), na = syms.angle_count();
-  auto extremes = [&](const Series& s, Digits& lo, Digits& hi, std::array<int, kMaxAngles>& mult) {
-    lo.fill(0);
-    hi.fill(0);
-    mult.fill(0);
-    for (const auto& t : s.terms()) {
-      Digits d = detail::unpack_monomial(t.key);
-      for (std::size_t i = 0; i < ns; ++i) {
-        lo[i] = std::min(lo[i], d[i]);
-        hi[i] = std::max(hi[i], d[i]);
-      }
-      auto m = unpack_word(t.key.argument());
-      for (std::size_t j = 0; j < na; ++j) mult[j] = std::max(mult[j], std::abs(m[j]));
-    }
-  };
-  Digits lo1, hi1, lo2, hi2;
-  std::array<int, kMaxAngles> m1, m2;
-  extremes(a, lo1, hi1, m1);
-  extremes(b, lo2, hi2, m2);
-  for (std::size_t i = 0; i < ns; ++i)
-    if (lo1[i] + lo2[i] < -kDigitMax || hi1[i] + hi2[i] > kDigitMax)
+void check_product_range(const SymbolSet& syms, const Extremes& a, const Extremes& b) {
+  for (std::size_t i = 0; i < syms.symbol_count(); ++i)
+    if (a.lo[i] + b.lo[i] < -kDigitMax || a.hi[i] + b.hi[i] > kDigitMax)
       throw std::overflow_error("product: exponent of '" + syms.symbols()[i] + "' would leave [-127, 127]");
-  for (std::size_t j = 0; j < na; ++j)
-    if (m1[j] + m2[j] > kDigitMax)
+  for (std::size_t j = 0; j < syms.angle_count(); ++j)
+    if (a.multiplier[j] + b.multiplier[j] > kDigitMax)
       throw std::overflow_error("product: multiplier of '" + syms.angles()[j] + "' would leave [-127, 127]");
 }
 
-// Integer numerators n_i with c_i = n_i / D; false if they do not fit in 64 bits.
+// Integer numerators n_i with c_i = n_i / D; false if they do not fit in 64 bits. (The
+// terms of a series share few denominators: each distinct one costs a gcd and a division.)
 bool integer_numerators(const Series& s, std::vector<std::int64_t>& nums, std::int64_t& D) {
   D = 1;
+  std::int64_t last = 1;
   for (const auto& t : s.terms()) {
     if (!t.coef.is_small()) return false;
-    std::int64_t d = t.coef.small_den();
-    std::int64_t g = std::gcd(D, d);
+    const std::int64_t d = t.coef.small_den();
+    if (d == last || D % d == 0) continue;
+    last = d;
+    const std::int64_t g = std::gcd(D, d);
     if (__builtin_mul_overflow(D / g, d, &D)) return false;
   }
   nums.clear();
   nums.reserve(s.size());
+  std::int64_t den = 1, quotient = D;
   for (const auto& t : s.terms()) {
+    if (t.coef.small_den() != den) {
+      den = t.coef.small_den();
+      quotient = D / den;
+    }
     std::int64_t n;
-    if (__builtin_mul_overflow(t.coef.small_num(), D / t.coef.small_den(), &n)) return false;
+    if (__builtin_mul_overflow(t.coef.small_num(), quotient, &n)) return false;
     nums.push_back(n);
   }
   return true;
@@ -502,18 +528,39 @@ Groups group_terms(const Series& s, const InnerSymbol& x) {
   return g;
 }
 
-// The average group size of s (from a sample of its terms) when grouped by each symbol.
+// The average group size of s when grouped by each symbol (1 for a symbol whose exponent
+// does not vary), estimated from the coincidences among a fixed pseudo-random sample of k
+// terms: with groups of size g among n terms, a pair of sampled terms falls in one group
+// with probability (g − 1)/(n − 1). (A sample evenly spaced in the sorted order would miss
+// the members of a group, which lie far apart there.)
 std::vector<double> group_sizes(const Series& s, std::size_t symbol_count) {
   const auto& terms = s.terms();
-  const std::size_t stride = std::max<std::size_t>(1, terms.size() / 2048);
+  constexpr std::size_t kSample = 256;
+  std::vector<std::size_t> picks;
+  if (terms.size() <= kSample) {
+    for (std::size_t i = 0; i < terms.size(); ++i) picks.push_back(i);
+  } else {
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    for (std::size_t j = 0; j < kSample; ++j) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      picks.push_back(static_cast<std::size_t>((state >> 33) % terms.size()));
+    }
+    std::sort(picks.begin(), picks.end());
+    picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
+  }
+  const double n = static_cast<double>(terms.size()), k = static_cast<double>(picks.size());
+  std::vector<Digits> digits;
+  for (std::size_t i : picks) digits.push_back(detail::unpack_monomial(terms[i].key));
   std::vector<double> sizes(symbol_count, 1.0);
+  if (picks.size() < 2) return sizes;
   for (std::size_t x = 0; x < symbol_count; ++x) {
+    if (std::all_of(digits.begin(), digits.end(), [&](const Digits& d) { return d[x] == digits[0][x]; })) continue;
     const InnerSymbol inner(x);
-    KeyMap<char> seen(terms.size() / stride + 1);
-    std::size_t sampled = 0;
-    for (std::size_t i = 0; i < terms.size(); i += stride, ++sampled)
-      seen[inner.outer(terms[i].key, inner.exponent(terms[i].key))] = 1;
-    if (sampled != 0) sizes[x] = static_cast<double>(sampled) / static_cast<double>(seen.size());
+    KeyMap<char> seen(picks.size());
+    for (std::size_t i = 0; i < picks.size(); ++i) seen[inner.outer(terms[picks[i]].key, digits[i][x])] = 1;
+    const double coincidences = k - static_cast<double>(seen.size());
+    sizes[x] = picks.size() == terms.size() ? n / static_cast<double>(seen.size())
+                                            : 1.0 + coincidences * (n - 1.0) / (k * (k - 1.0) / 2.0);
   }
   return sizes;
 }
@@ -565,9 +612,11 @@ class Rows {
   std::vector<Acc> cells_;
 };
 
-template <class Tier>
+// Calls emit(key, value) for each non-zero accumulated term (unreduced monomials); returns
+// nothing else, so that the caller can reduce the terms without an intermediate map.
+template <class Tier, class Emit>
 void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const InnerSymbol& inner,
-                        std::size_t sizes, KeyMap<typename Tier::Acc>& raw) {
+                        std::size_t sizes, Emit&& emit) {
   using Acc = typename Tier::Acc;
   using Num = typename Tier::Num;
   // One grouping per distinct operand (the derivatives of one entry enter several products).
@@ -669,7 +718,7 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
     });
   rows[0].for_each([&](const Key& k, Acc* row) {
     for (std::size_t e = 0; e < width; ++e)
-      if (row[e] != 0) raw[inner.outer(k, -(lo + static_cast<int>(e)))] = std::move(row[e]);
+      if (row[e] != 0) emit(inner.outer(k, -(lo + static_cast<int>(e))), row[e]);
   });
 }
 
@@ -682,14 +731,19 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
     pairs += p.a->size() * p.b->size();
     sizes += p.a->size() + p.b->size();
   }
-  KeyMap<Acc> raw(std::min(2 * pairs, 4 * sizes + 64));
-  if (inner)
-    accumulate_grouped(products, *inner, sizes, raw);
-  else
-    accumulate_flat(products, pairs, sizes, raw);
-  if (circles.empty()) return collect(raw, [&](const Acc& v) { return Tier::ratio(v, D); });
-  KeyMap<Acc> reduced(raw.size() * 2);
-  raw.for_each([&](const Key& k, Acc& v) {
+  const auto ratio = [&](const Acc& v) { return Tier::ratio(v, D); };
+  const std::size_t expected = std::min(2 * pairs, 4 * sizes + 64);
+  if (circles.empty()) {
+    KeyMap<Acc> raw(expected);
+    if (inner)
+      accumulate_grouped(products, *inner, sizes, [&](const Key& k, Acc& v) { raw[k] = std::move(v); });
+    else
+      accumulate_flat(products, pairs, sizes, raw);
+    return collect(raw, ratio);
+  }
+  // Each distinct unreduced monomial is reduced once (see the top of this file).
+  KeyMap<Acc> reduced(expected);
+  auto reduce = [&](const Key& k, Acc& v) {
     if (v == 0) return;
     Digits d = detail::unpack_monomial(k);
     if (detail::is_reduced(d, circles)) {
@@ -699,8 +753,15 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
     detail::reduce_circles(d, circles, 0, 1, [&](const Digits& e, std::int64_t f) {
       Tier::addmul(reduced[Key{detail::pack_monomial(e), k.trig}], v, typename Tier::Num(f), +1);
     });
-  });
-  return collect(reduced, [&](const Acc& v) { return Tier::ratio(v, D); });
+  };
+  if (inner) {
+    accumulate_grouped(products, *inner, sizes, reduce);
+  } else {
+    KeyMap<Acc> raw(expected);
+    accumulate_flat(products, pairs, sizes, raw);
+    raw.for_each(reduce);
+  }
+  return collect(reduced, ratio);
 }
 
 // The machine-integer form of the fused sum; throws Overflow if numerators, scales or
@@ -709,10 +770,28 @@ std::vector<IntegerProduct<Int64Tier>> small_form(std::span<const ProductTerm> t
   std::vector<IntegerProduct<Int64Tier>> products;
   std::vector<std::int64_t> dens;
   D = 1;
+  struct Numerators {
+    const Series* s;
+    std::vector<std::int64_t> n;
+    std::int64_t D;
+  };
+  std::vector<Numerators> cache;  // once per distinct operand
+  auto numerators = [&](const Series* s, std::vector<std::int64_t>& n, std::int64_t& d) {
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const Numerators& c) { return c.s == s; });
+    if (it == cache.end()) {
+      Numerators c{s, {}, 1};
+      if (!integer_numerators(*s, c.n, c.D)) return false;
+      cache.push_back(std::move(c));
+      it = cache.end() - 1;
+    }
+    n = it->n;
+    d = it->D;
+    return true;
+  };
   for (const auto& t : terms) {
     IntegerProduct<Int64Tier> p{t.a, t.b, {}, {}, 1};
     std::int64_t Da, Db, den;
-    if (!t.factor.is_small() || !integer_numerators(*t.a, p.na, Da) || !integer_numerators(*t.b, p.nb, Db) ||
+    if (!t.factor.is_small() || !numerators(t.a, p.na, Da) || !numerators(t.b, p.nb, Db) ||
         __builtin_mul_overflow(Da, Db, &den) || __builtin_mul_overflow(den, t.factor.small_den(), &den) ||
         __builtin_mul_overflow(den, std::int64_t{2}, &den) ||
         __builtin_mul_overflow(D / std::gcd(D, den), den, &D))
@@ -729,15 +808,44 @@ std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms
   std::vector<IntegerProduct<BigTier>> products;
   std::vector<mpz_class> dens;
   D = 1;
-  auto numerators = [](const Series& s, std::vector<mpz_class>& nums) {
-    mpz_class d = 1;
-    for (const auto& t : s.terms()) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), t.coef.denominator().get_mpz_t());
-    for (const auto& t : s.terms()) nums.push_back(t.coef.numerator() * (d / t.coef.denominator()));
-    return d;
+  struct Numerators {
+    const Series* s;
+    std::vector<mpz_class> n;
+    mpz_class D;
+  };
+  std::vector<Numerators> cache;  // once per distinct operand
+  auto numerators = [&](const Series* s, std::vector<mpz_class>& nums) -> const mpz_class& {
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const Numerators& c) { return c.s == s; });
+    if (it == cache.end()) {
+      Numerators c{s, {}, 1};
+      mpz_class last = 1;
+      for (const auto& t : s->terms()) {
+        mpz_class den = t.coef.denominator();
+        if (den == last) continue;
+        mpz_lcm(c.D.get_mpz_t(), c.D.get_mpz_t(), den.get_mpz_t());
+        last = std::move(den);
+      }
+      mpz_class den = 1, quotient = c.D;
+      c.n.reserve(s->size());
+      for (const auto& t : s->terms()) {
+        mpz_class d = t.coef.denominator();
+        if (d != den) {
+          den = std::move(d);
+          quotient = c.D / den;
+        }
+        c.n.push_back(t.coef.numerator() * quotient);
+      }
+      cache.push_back(std::move(c));
+      it = cache.end() - 1;
+    }
+    nums = it->n;
+    return it->D;
   };
   for (const auto& t : terms) {
     IntegerProduct<BigTier> p{t.a, t.b, {}, {}, 1};
-    mpz_class den = numerators(*t.a, p.na) * numerators(*t.b, p.nb) * 2 * t.factor.denominator();
+    mpz_class den = numerators(t.a, p.na);
+    den *= numerators(t.b, p.nb);
+    den *= 2 * t.factor.denominator();
     mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), den.get_mpz_t());
     dens.push_back(std::move(den));
     products.push_back(std::move(p));
@@ -828,11 +936,18 @@ Series sum_of_products(std::span<const ProductTerm> terms) {
   if (terms.empty()) throw std::invalid_argument("sum_of_products needs at least one product");
   const SymbolSetPtr& symbols = terms[0].a->symbols();
   std::vector<ProductTerm> live;
+  std::vector<std::pair<const Series*, Extremes>> extremes;  // once per distinct operand
+  auto extremes_for = [&](const Series* s) -> const Extremes& {
+    for (const auto& [series, x] : extremes)
+      if (series == s) return x;
+    return extremes.emplace_back(s, extremes_of(*s)).second;
+  };
   for (const auto& t : terms) {
     require_same_symbols(*terms[0].a, *t.a);
     require_same_symbols(*t.a, *t.b);
     if (t.a->is_zero() || t.b->is_zero() || t.factor.is_zero()) continue;
-    check_product_range(*t.a, *t.b);
+    const Extremes xa = extremes_for(t.a);
+    check_product_range(*symbols, xa, extremes_for(t.b));
     live.push_back(t);
   }
   if (live.empty()) return Series(symbols);

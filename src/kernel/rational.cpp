@@ -15,9 +15,29 @@ constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
 // INT64_MIN is excluded from the small range so that negation never overflows.
 bool fits(i128 v) { return v >= -static_cast<i128>(kMax) && v <= static_cast<i128>(kMax); }
 
+// Binary gcd (Stein): shifts and subtractions instead of the divisions of Euclid's, which
+// dominate the normalisation of the products' coefficients.
+std::uint64_t binary_gcd(std::uint64_t a, std::uint64_t b) {
+  if (a == 0) return b;
+  if (b == 0) return a;
+  const int shift = __builtin_ctzll(a | b);
+  a >>= __builtin_ctzll(a);
+  do {
+    b >>= __builtin_ctzll(b);
+    if (a > b) std::swap(a, b);
+    b -= a;
+  } while (b != 0);
+  return a << shift;
+}
+
 i128 gcd128(i128 a, i128 b) {
   if (a < 0) a = -a;
   if (b < 0) b = -b;
+  // One 128-bit remainder brings a 64-bit denominator (the common case) to a 64-bit gcd.
+  if (b != 0 && (b >> 63) == 0) {
+    if ((a >> 63) != 0) a %= b;
+    return static_cast<i128>(binary_gcd(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b)));
+  }
   while (b != 0) {
     i128 t = a % b;
     a = b;
@@ -67,7 +87,7 @@ Rational Rational::from_wide(i128 n, i128 d) {
   if (fits(n) && fits(d) && d > 0) {
     // 64-bit gcd: several times cheaper than the 128-bit one.
     std::int64_t a = static_cast<std::int64_t>(n), b = static_cast<std::int64_t>(d);
-    std::int64_t g = std::gcd(a, b);
+    const auto g = static_cast<std::int64_t>(binary_gcd(static_cast<std::uint64_t>(a < 0 ? -a : a), static_cast<std::uint64_t>(b)));
     Rational r;
     r.num_ = a / g;
     r.den_ = a == 0 ? 1 : b / g;

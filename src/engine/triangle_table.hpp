@@ -28,6 +28,7 @@ inline Rational choose(int n, int k) {
 // {ξ, W} and the entry T[0][0] itself is never used as a series.
 class Triangle {
  public:
+  static constexpr std::size_t kParallelDiagonalPairs = 1u << 16;
   using FirstBracket = std::function<Series(const Series& W)>;
   // threads: how many entries of a diagonal are computed at once (1 where the caller
   // already runs several triangles side by side).
@@ -56,9 +57,15 @@ class Triangle {
       }
     };
     {
+      // A thread costs tens of microseconds: only diagonals of many term pairs get more.
+      std::size_t pairs = 0;
+      for (int i = 1; i <= n; ++i)
+        for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < W_.size(); ++k)
+          pairs += T_[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(n - i - k)].series().size() *
+                   W_[static_cast<std::size_t>(k)].size();
+      const std::size_t threads = pairs < kParallelDiagonalPairs ? 1 : std::min<std::size_t>(threads_, static_cast<std::size_t>(n));
       std::vector<std::jthread> workers;
-      for (std::size_t t = 1; t < std::min<std::size_t>(threads_, static_cast<std::size_t>(n)); ++t)
-        workers.emplace_back(work, t);
+      for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
       work(0);
     }
     for (auto& e : errors)

@@ -50,10 +50,11 @@ Extremes extremes_of(const Series& s) {
     for (std::size_t w = 0; w < kMonomialWords; ++w) words[w].push_back(t.key.mono[w]);
     words[kMonomialWords].push_back(t.key.argument());
   }
-  for (auto& w : words) {
-    std::sort(w.begin(), w.end());
-    w.erase(std::unique(w.begin(), w.end()), w.end());
-  }
+  if (s.size() > 64)  // below, sorting costs more than it saves
+    for (auto& w : words) {
+      std::sort(w.begin(), w.end());
+      w.erase(std::unique(w.begin(), w.end()), w.end());
+    }
   for (std::size_t w = 0; w < kMonomialWords; ++w)
     for (std::int64_t v : words[w]) {
       const auto d = unpack_word(v);

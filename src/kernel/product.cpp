@@ -303,15 +303,15 @@ struct CheckedMac {
 };
 
 int bit_length(uint128 x) {
-  int n = 0;
-  for (; x != 0; x >>= 1) ++n;
-  return n;
+  const auto hi = static_cast<std::uint64_t>(x >> 64), lo = static_cast<std::uint64_t>(x);
+  if (hi != 0) return 128 - __builtin_clzll(hi);
+  return lo != 0 ? 64 - __builtin_clzll(lo) : 0;
 }
 template <class V>
 int max_bits(const std::vector<V>& v) {
-  int b = 0;
-  for (const auto& x : v) b = std::max(b, bit_length(magnitude(x)));
-  return b;
+  uint128 m = 0;
+  for (const auto& x : v) m = std::max(m, magnitude(x));
+  return bit_length(m);
 }
 
 // 256-bit accumulation of |a|·|b| (a of XL limbs, b of YL) with the sign applied by adding
@@ -691,13 +691,13 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
   if constexpr (std::is_same_v<Tier, Int256Tier>) {
     // The 256-bit accumulations cannot overflow when every |a_i·scale|·|b_j|, times the
     // number of pairs, is below 2^255: then the limbs are multiplied without any check.
+    // (In 64 and 128 bits the checked operations cost no more, measured.)
     int bits_a = 0, bits_b = 0;
     for (const auto& p : products) {
       bits_a = std::max(bits_a, max_bits(p.na) + bit_length(magnitude(p.scale)));
       bits_b = std::max(bits_b, max_bits(p.nb));
     }
-    const int bits_pairs = bit_length(static_cast<uint128>(pairs));
-    if (bits_a + bits_b + bits_pairs + 1 <= 255 && bits_b <= 128) {
+    if (bits_a + bits_b + bit_length(static_cast<uint128>(pairs)) + 1 <= 255 && bits_b <= 128) {
       const bool narrow_b = bits_b <= 64;
       if (bits_a <= 128)
         narrow_b ? run(UncheckedWideMac<2, 1>{}) : run(UncheckedWideMac<2, 2>{});

@@ -62,8 +62,8 @@ TEST(Transformation, InverseUndoesDirectToTheTruncationOrder) {
 
 TEST(Transformation, RejectsBadArguments) {
   Space sp;
-  EXPECT_THROW(direct_transformation({Coordinate::angle, 7}, {}, sp.space, 2), std::invalid_argument);
-  EXPECT_THROW(inverse_transformation({Coordinate::angle, 0}, {}, sp.space, -1), std::invalid_argument);
+  EXPECT_THROW(direct_transformation({Coordinate::angle, 7}, std::vector<Series>{}, sp.space, 2), std::invalid_argument);
+  EXPECT_THROW(inverse_transformation({Coordinate::angle, 0}, std::vector<Series>{}, sp.space, -1), std::invalid_argument);
 }
 
 }  // namespace

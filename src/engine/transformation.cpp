@@ -12,16 +12,32 @@ using detail::Triangle;
 namespace {
 Triangle::FirstBracket coordinate_bracket(CanonicalCoordinate xi, const PhaseSpace& space) {
   if (xi.pair >= space.pairs().size()) throw std::invalid_argument("no such canonical pair");
-  const CanonicalPair p = space.pairs()[xi.pair];
-  // {q, W} = ∂W/∂p and {p, W} = −∂W/∂q.
-  if (xi.kind == CanonicalCoordinate::angle)
-    return [&space, p](const Series& W) { return partial_momentum(W, p.momentum, space); };
-  return [p](const Series& W) { return -partial_angle(W, p.angle); };
+  // {q, W} = ∂W/∂p and {p, W} = −∂W/∂q: derivatives the generator's brackets need too.
+  const std::size_t pair = xi.pair;
+  if (xi.kind == CanonicalCoordinate::angle) return [pair](const Gradient& W) { return W.dp(pair); };
+  return [pair](const Gradient& W) { return -W.dq(pair); };
 }
 }  // namespace
 
+std::vector<Gradient> generator_gradients(const std::vector<Series>& W, const PhaseSpace& space) {
+  std::vector<Gradient> g;
+  g.reserve(W.size());
+  for (const auto& w : W) g.emplace_back(w, space);
+  return g;
+}
+
 std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Series>& W, const PhaseSpace& space,
                                           int order) {
+  return direct_transformation(xi, generator_gradients(W, space), space, order);
+}
+
+std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Series>& W,
+                                           const PhaseSpace& space, int order) {
+  return inverse_transformation(xi, generator_gradients(W, space), space, order);
+}
+
+std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
+                                          const PhaseSpace& space, int order) {
   check_order(order);
   Triangle T(space, W, coordinate_bracket(xi, space));
   T.extend(Series(space.symbols()));  // ξ itself, never used as a series
@@ -33,7 +49,7 @@ std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vec
   return out;
 }
 
-std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Series>& W,
+std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
                                            const PhaseSpace& space, int order) {
   check_order(order);
   // G = ξ + Σ εⁿ/n! G_n in the old variables must transform into ξ′ exactly: each unknown

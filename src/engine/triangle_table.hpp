@@ -29,12 +29,16 @@ inline Rational choose(int n, int k) {
 class Triangle {
  public:
   static constexpr std::size_t kParallelDiagonalPairs = 1u << 16;
-  using FirstBracket = std::function<Series(const Series& W)>;
-  // threads: how many entries of a diagonal are computed at once (1 where the caller
-  // already runs several triangles side by side).
+  using FirstBracket = std::function<Series(const Gradient& W)>;
+  // W: the generator terms, which may grow between diagonals (the normal form appends
+  // each W_n as it is found). threads: how many entries of a diagonal are computed at once
+  // (1 where the caller already runs several triangles side by side).
   Triangle(const PhaseSpace& space, const std::vector<Series>& W, FirstBracket first_bracket = {},
            std::size_t threads = 1)
-      : space_(space), W_(W), first_bracket_(std::move(first_bracket)), threads_(std::max<std::size_t>(threads, 1)) {}
+      : space_(space), W_(&W), first_bracket_(std::move(first_bracket)), threads_(std::max<std::size_t>(threads, 1)) {}
+  // A complete generator with its derivatives, shared with other triangles.
+  Triangle(const PhaseSpace& space, const std::vector<Gradient>& W, FirstBracket first_bracket = {})
+      : space_(space), shared_(&W), first_bracket_(std::move(first_bracket)), threads_(1) {}
 
   // Appends input H^{(0)}_n and computes the rest of diagonal n with the generator terms
   // known so far. Entry (i, j) is T[i−1][j+1] plus brackets of entries of earlier
@@ -44,7 +48,7 @@ class Triangle {
     const int n = static_cast<int>(T_.size());
     T_.emplace_back();
     T_[0].emplace_back(std::move(input), space_);
-    for (std::size_t k = 0; k < std::min<std::size_t>(W_.size(), static_cast<std::size_t>(n)); ++k) generator(k);
+    for (std::size_t k = 0; k < std::min<std::size_t>(known(), static_cast<std::size_t>(n)); ++k) generator(k);
     std::vector<Series> sums(static_cast<std::size_t>(n) + 1, Series(space_.symbols()));
     std::atomic<int> next{1};
     std::vector<std::exception_ptr> errors(threads_);
@@ -60,9 +64,9 @@ class Triangle {
       // A thread costs tens of microseconds: only diagonals of many term pairs get more.
       std::size_t pairs = 0;
       for (int i = 1; i <= n; ++i)
-        for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < W_.size(); ++k)
+        for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < known(); ++k)
           pairs += T_[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(n - i - k)].series().size() *
-                   W_[static_cast<std::size_t>(k)].size();
+                   generator(static_cast<std::size_t>(k)).series().size();
       const std::size_t threads = pairs < kParallelDiagonalPairs ? 1 : std::min<std::size_t>(threads_, static_cast<std::size_t>(n));
       std::vector<std::jthread> workers;
       for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
@@ -73,8 +77,8 @@ class Triangle {
     for (int i = 1; i <= n; ++i) {
       const auto row = static_cast<std::size_t>(i);
       Series e = T_[row - 1][static_cast<std::size_t>(n - i + 1)].series() + sums[row];
-      if (i == 1 && first_bracket_ && static_cast<std::size_t>(n - 1) < W_.size())
-        e += first_bracket_(W_[static_cast<std::size_t>(n - 1)]);  // C(n − 1, n − 1) = 1
+      if (i == 1 && first_bracket_ && static_cast<std::size_t>(n - 1) < known())
+        e += first_bracket_(generator(static_cast<std::size_t>(n - 1)));  // C(n − 1, n − 1) = 1
       T_[row].emplace_back(std::move(e), space_);
     }
   }
@@ -91,8 +95,10 @@ class Triangle {
  private:
   // Each entry and each generator term is differentiated once, however many brackets it
   // enters (an entry of row i enters the brackets of every later diagonal).
+  std::size_t known() const { return shared_ ? shared_->size() : W_->size(); }
   const Gradient& generator(std::size_t k) const {
-    while (W_gradients_.size() <= k) W_gradients_.emplace_back(W_[W_gradients_.size()], space_);
+    if (shared_) return (*shared_)[k];
+    while (W_gradients_.size() <= k) W_gradients_.emplace_back((*W_)[W_gradients_.size()], space_);
     return W_gradients_[k];
   }
 
@@ -101,7 +107,7 @@ class Triangle {
   Series brackets(int i, int j) const {
     const auto& prev = T_[static_cast<std::size_t>(i - 1)];
     std::vector<GradientBracket> terms;
-    for (int k = 0; k <= j && static_cast<std::size_t>(k) < W_.size(); ++k) {
+    for (int k = 0; k <= j && static_cast<std::size_t>(k) < known(); ++k) {
       if (i == 1 && j - k == 0 && first_bracket_) continue;
       terms.push_back({&prev[static_cast<std::size_t>(j - k)], &generator(static_cast<std::size_t>(k)), choose(j, k)});
     }
@@ -109,7 +115,8 @@ class Triangle {
   }
 
   const PhaseSpace& space_;
-  const std::vector<Series>& W_;
+  const std::vector<Series>* W_ = nullptr;
+  const std::vector<Gradient>* shared_ = nullptr;
   FirstBracket first_bracket_;
   std::size_t threads_;
   std::vector<std::deque<Gradient>> T_;  // deques: entries keep their addresses

@@ -19,6 +19,7 @@ void add_transformations(int stage, const std::vector<Series>& W, int order, con
   const SymbolSetPtr& symbols = space.symbols();
   constexpr std::size_t kJobs = 2 * kVariables.size();  // direct, then inverse
   std::vector<Series> deltas(kJobs, Series(symbols));
+  const std::vector<Gradient> generator = generator_gradients(W, space);
   std::vector<std::exception_ptr> errors(kJobs);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
@@ -28,7 +29,7 @@ void add_transformations(int stage, const std::vector<Series>& W, int order, con
         const std::size_t v = job % kVariables.size();
         const CanonicalCoordinate xi{v < 3 ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, v % 3};
         const auto terms =
-            direct ? direct_transformation(xi, W, space, order) : inverse_transformation(xi, W, space, order);
+            direct ? direct_transformation(xi, generator, space, order) : inverse_transformation(xi, generator, space, order);
         Rational factorial(1);
         for (std::size_t n = 0; n < terms.size(); ++n) {
           factorial *= Rational(static_cast<std::int64_t>(n + 1));

@@ -29,4 +29,12 @@ std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vec
 std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Series>& W,
                                            const PhaseSpace& space, int order);
 
+// The same from the generator's terms with their derivatives (computed once, on first use,
+// and safely from several threads): the transformations of all the coordinates share them.
+std::vector<Gradient> generator_gradients(const std::vector<Series>& W, const PhaseSpace& space);
+std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
+                                          const PhaseSpace& space, int order);
+std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
+                                           const PhaseSpace& space, int order);
+
 }  // namespace deprit

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -155,6 +156,35 @@ TEST_F(CalculusTest, LeibnizRuleForMomenta) {
           << "seed " << seed << " momentum " << p;
     ASSERT_EQ(partial_momentum(f + g, iM, P), partial_momentum(f, iM, P) + partial_momentum(g, iM, P));
   }
+}
+
+TEST_F(CalculusTest, MomentumDerivativesAreLinearInEveryCoefficientRange) {
+  // The chain rule runs in integers over f's common denominator while the numerators, the
+  // multiples and the circle-reduction factors fit, and in rationals otherwise (large or
+  // 128-bit-overflowing coefficients: numerators near 2^62 times the binomials of high sine
+  // powers). ∂(c f)/∂p = c ∂f/∂p across the ranges; the rational path is the reference.
+  const Rational c62((std::int64_t(1) << 62) - 1, 3), c40(std::int64_t(1) << 40, 7);
+  const Rational big(mpq_class((mpz_class(1) << 80) + 3, mpz_class(11)));
+  for (unsigned seed = 0; seed < 25; ++seed) {
+    RandomSeries gen(260 + seed);
+    Series f = gen(small_options(8));
+    f += Rational(gen.uniform(1, 9), gen.uniform(1, 9)) * sym("sI", 60 + gen.uniform(0, 3)) * sym("M", 2) * cosine(0, 1, 0);
+    for (std::size_t p : {iM, iN, iL}) {
+      const Series reference = partial_momentum(big * f, p, P) / big;  // rational path
+      ASSERT_EQ(partial_momentum(f, p, P), reference) << "seed " << seed << " momentum " << p;
+      ASSERT_EQ(partial_momentum(c40 * f, p, P), c40 * reference) << "seed " << seed;
+      ASSERT_EQ(partial_momentum(c62 * f, p, P), c62 * reference) << "seed " << seed;
+    }
+  }
+  // A state function e with ∂e/∂p = (2^62 − 1) p: the integer chain rule of
+  // (2^62 − 1) e^100 overflows 128 bits, (2^62 − 1)² · 100 > 2^127, and falls back.
+  const auto T = SymbolSet::make({"p", "e"}, {"q"});
+  PhaseSpace space(T, {{"q", "p"}});
+  const Rational c(std::numeric_limits<std::int64_t>::max() / 2);
+  space.declare_state_function("e", {{"p", Series::constant(T, c) * Series::symbol(T, "p")}});
+  const Series h = Series::constant(T, c) * Series::symbol(T, "e", 100);
+  EXPECT_EQ(partial_momentum(h, 0, space),
+            Series::constant(T, c * c * Rational(100)) * Series::symbol(T, "e", 99) * Series::symbol(T, "p"));
 }
 
 // ---- Poisson bracket -------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <numeric>
 #include <stdexcept>
 
 #include "canonical.hpp"
@@ -114,6 +115,75 @@ bool as_monomial(const Series& d, Rational& coef, Digits& exponents) {
 }
 }  // namespace
 
+namespace {
+struct IntegerOverflow {};
+
+// The chain rule in integers: f's coefficients as numerators over their common
+// denominator D, each derivative term an integer multiple of one, accumulated in 128 bits
+// (a Rational product and sum per term, with their gcds, cost several times more). Throws
+// IntegerOverflow when D, a numerator or a sum leaves its range.
+class IntegerBuilder {
+ public:
+  IntegerBuilder(const SymbolSetPtr& symbols, std::size_t expected) : symbols_(symbols), map_(expected) {}
+  void add(const Digits& exponents, std::int64_t argument, bool is_sin, int128 coef) {
+    if (coef == 0) return;
+    if (argument < 0) {
+      argument = -argument;
+      if (is_sin) coef = -coef;
+    }
+    if (argument == 0 && is_sin) return;
+    const std::int64_t trig = Key::make_trig(argument, is_sin);
+    const auto& circles = symbols_->circle_pairs();
+    auto accumulate = [&](int128& acc, int128 c) {
+      if (__builtin_add_overflow(acc, c, &acc)) throw IntegerOverflow{};
+    };
+    if (detail::is_reduced(exponents, circles)) {
+      accumulate(map_[Key{detail::pack_monomial(exponents), trig}], coef);
+      return;
+    }
+    detail::reduce_circles(exponents, circles, 0, 1, [&](const Digits& d, std::int64_t f) {
+      int128 c;
+      if (__builtin_mul_overflow(coef, static_cast<int128>(f), &c)) throw IntegerOverflow{};
+      accumulate(map_[Key{detail::pack_monomial(d), trig}], c);
+    });
+  }
+  Series finish(std::int64_t D) {
+    std::vector<Term> terms;
+    terms.reserve(map_.size());
+    map_.for_each([&](const Key& k, int128 v) {
+      if (v != 0) terms.push_back({k, Rational::fraction(v, D)});
+    });
+    std::sort(terms.begin(), terms.end(), [](const Term& a, const Term& b) { return a.key < b.key; });
+    return Series::from_canonical(symbols_, std::move(terms));
+  }
+
+ private:
+  SymbolSetPtr symbols_;
+  detail::KeyMap<int128> map_;
+};
+
+// The common denominator of f's coefficients and their numerators over it.
+bool small_numerators(const Series& f, std::vector<std::int64_t>& nums, std::int64_t& D) {
+  D = 1;
+  std::int64_t last = 1;
+  for (const auto& t : f.terms()) {
+    if (!t.coef.is_small()) return false;
+    const std::int64_t d = t.coef.small_den();
+    if (d == last || D % d == 0) continue;
+    last = d;
+    if (__builtin_mul_overflow(D / std::gcd(D, d), d, &D)) return false;
+  }
+  nums.clear();
+  nums.reserve(f.size());
+  for (const auto& t : f.terms()) {
+    std::int64_t n;
+    if (__builtin_mul_overflow(t.coef.small_num(), D / t.coef.small_den(), &n)) return false;
+    nums.push_back(n);
+  }
+  return true;
+}
+}  // namespace
+
 Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace& space) {
   require_same_symbols(f, Series(space.symbols()));
   // ∂f/∂p = (explicit ∂f/∂p) + Σ_s ∂f/∂s · ∂s/∂p over the state functions s.
@@ -132,7 +202,6 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   }
   // The explicit part and the monomial chain terms in one pass: each term of f gives at
   // most one term per state function, by shifting exponents.
-  detail::SeriesBuilder b(f.symbols(), 2 * f.size());
   auto shifted = [&](Digits d, std::size_t symbol, const Digits* extra) {
     d[symbol] -= 1;
     if (extra)
@@ -142,25 +211,52 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
         throw std::overflow_error("exponent of '" + f.symbols()->symbols()[i] + "' would leave [-127, 127]");
     return d;
   };
-  for (const auto& t : f.terms()) {
-    const Digits d = detail::unpack_monomial(t.key);
-    if (d[momentum] != 0)
-      b.add(shifted(d, momentum, nullptr), t.key.argument(), t.key.is_sin(), t.coef * Rational(d[momentum]));
-    for (const auto& m : monomial)
-      if (d[m.symbol] != 0)
-        b.add(shifted(d, m.symbol, &m.exponents), t.key.argument(), t.key.is_sin(),
-              t.coef * m.coef * Rational(d[m.symbol]));
+  const Rational one(1);
+  // add(digits, key, term index, c, e): the term's coefficient times c·e.
+  auto chain = [&](auto&& add) {
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Term& t = f.terms()[i];
+      const Digits d = detail::unpack_monomial(t.key);
+      if (d[momentum] != 0) add(shifted(d, momentum, nullptr), t.key, i, one, d[momentum]);
+      for (const auto& m : monomial)
+        if (d[m.symbol] != 0) add(shifted(d, m.symbol, &m.exponents), t.key, i, m.coef, d[m.symbol]);
+    }
+  };
+  Series result(f.symbols());
+  std::vector<std::int64_t> nums;
+  std::int64_t D;
+  bool done = false;
+  if (std::all_of(monomial.begin(), monomial.end(), [](const MonomialDerivative& m) { return m.coef.is_integer() && m.coef.is_small(); }) &&
+      small_numerators(f, nums, D)) {
+    try {
+      IntegerBuilder b(f.symbols(), 2 * f.size());
+      chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {
+        int128 v;
+        if (__builtin_mul_overflow(static_cast<int128>(nums[i]), static_cast<int128>(c.small_num()) * e, &v))
+          throw IntegerOverflow{};
+        b.add(d, k.argument(), k.is_sin(), v);
+      });
+      result = b.finish(D);
+      done = true;
+    } catch (const IntegerOverflow&) {
+    }
   }
-  Series result = b.finish();
+  if (!done) {
+    detail::SeriesBuilder b(f.symbols(), 2 * f.size());
+    chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {
+      b.add(d, k.argument(), k.is_sin(), f.terms()[i].coef * c * Rational(e));
+    });
+    result = b.finish();
+  }
   if (general.empty()) return result;
   std::vector<Series> partials;
   partials.reserve(general.size());
-  std::vector<ProductTerm> chain;
+  std::vector<ProductTerm> products;
   for (const auto& [s, d] : general) {
     partials.push_back(partial_symbol(f, s));
-    chain.push_back({&partials.back(), d, Rational(1)});
+    products.push_back({&partials.back(), d, Rational(1)});
   }
-  return result + sum_of_products(chain);
+  return result + sum_of_products(products);
 }
 
 Series poisson_bracket(const Series& f, const Series& g, const PhaseSpace& space) {

@@ -474,10 +474,10 @@ void accumulate_flat(const std::vector<IntegerProduct<Tier>>& products, std::siz
 // are dense polynomials in a few symbols (here the cosines of the inclinations), so this
 // replaces most insertions by contiguous multiply-adds.
 struct InnerSymbol {
-  std::size_t word = 0, digit = 0;
+  std::size_t symbol = 0, word = 0, digit = 0;
   std::int64_t weight = 0;
-  explicit InnerSymbol(std::size_t symbol)
-      : word(symbol / kDigitsPerWord), digit(symbol % kDigitsPerWord), weight(digit_weight(digit)) {}
+  explicit InnerSymbol(std::size_t s)
+      : symbol(s), word(s / kDigitsPerWord), digit(s % kDigitsPerWord), weight(digit_weight(digit)) {}
   int exponent(const Key& k) const { return unpack_word(k.mono[word])[digit]; }
   Key outer(const Key& k, int e) const {
     Key o = k;
@@ -613,8 +613,8 @@ class Rows {
   std::vector<Acc> cells_;
 };
 
-// Calls emit(key, value) for each non-zero accumulated term (unreduced monomials); returns
-// nothing else, so that the caller can reduce the terms without an intermediate map.
+// Calls emit(key, exponents, value) for each non-zero accumulated term (unreduced
+// monomials), so that the caller can reduce the terms without an intermediate map.
 template <class Tier, class Emit>
 void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const InnerSymbol& inner,
                         std::size_t sizes, Emit&& emit) {
@@ -718,8 +718,12 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
         if (src[e] != 0) Tier::addmul(dst[e], src[e], Num(1), +1);
     });
   rows[0].for_each([&](const Key& k, Acc* row) {
+    Digits d = detail::unpack_monomial(k);  // once per row: the cells differ in one digit
     for (std::size_t e = 0; e < width; ++e)
-      if (row[e] != 0) emit(inner.outer(k, -(lo + static_cast<int>(e))), row[e]);
+      if (row[e] != 0) {
+        d[inner.symbol] = lo + static_cast<int>(e);
+        emit(inner.outer(k, -(lo + static_cast<int>(e))), d, row[e]);
+      }
   });
 }
 
@@ -737,16 +741,14 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
   if (circles.empty()) {
     KeyMap<Acc> raw(expected);
     if (inner)
-      accumulate_grouped(products, *inner, sizes, [&](const Key& k, Acc& v) { raw[k] = std::move(v); });
+      accumulate_grouped(products, *inner, sizes, [&](const Key& k, const Digits&, Acc& v) { raw[k] = std::move(v); });
     else
       accumulate_flat(products, pairs, sizes, raw);
     return collect(raw, ratio);
   }
   // Each distinct unreduced monomial is reduced once (see the top of this file).
   KeyMap<Acc> reduced(expected);
-  auto reduce = [&](const Key& k, Acc& v) {
-    if (v == 0) return;
-    Digits d = detail::unpack_monomial(k);
+  auto reduce_digits = [&](const Key& k, const Digits& d, Acc& v) {
     if (detail::is_reduced(d, circles)) {
       Tier::addmul(reduced[k], v, typename Tier::Num(1), +1);
       return;
@@ -756,11 +758,13 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
     });
   };
   if (inner) {
-    accumulate_grouped(products, *inner, sizes, reduce);
+    accumulate_grouped(products, *inner, sizes, reduce_digits);
   } else {
     KeyMap<Acc> raw(expected);
     accumulate_flat(products, pairs, sizes, raw);
-    raw.for_each(reduce);
+    raw.for_each([&](const Key& k, Acc& v) {
+      if (v != 0) reduce_digits(k, detail::unpack_monomial(k), v);
+    });
   }
   return collect(reduced, ratio);
 }

@@ -389,7 +389,8 @@ TEST_F(ProductTest, LargeProductsEqualSumsOfSmallerProducts) {
 }
 
 TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
-  // Series dense in the exponent of one symbol (cI from 0 to 6, or M from -4 to 4: the
+  // Series dense in the exponent of one symbol (cI from 0 to 6, or M, a3, kappa — first,
+  // last and middle digits of their packed word — over negative and positive exponents: the
   // inner symbol of the grouped product, chosen by the kernel from the operands) are
   // multiplied group by group once a product has more than 2^14 pairs. Splitting f into
   // pieces of fewer pairs gives the flat product of each piece: f g = Σ f_i g, in every
@@ -411,7 +412,8 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     return Series(S, terms);
   };
   for (const auto& [inner, lo, hi, harmonics] :
-       {std::tuple<std::string, int, int, int>{"cI", 0, 6, 1}, {"cI", 0, 6, 3}, {"M", -4, 4, 2}}) {
+       {std::tuple<std::string, int, int, int>{"cI", 0, 6, 1}, {"cI", 0, 6, 3}, {"M", -4, 4, 2}, {"a3", -5, 3, 1},
+        {"kappa", -3, 5, 1}}) {
     const Series f = dense(inner, lo, hi, harmonics), g = dense(inner, lo, hi, 1);
     ASSERT_GT(f.size() * g.size(), std::size_t(1) << 14);
     std::vector<std::vector<TermSpec>> chunks((f.size() * g.size() >> 13) + 1);

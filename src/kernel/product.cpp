@@ -478,7 +478,16 @@ struct InnerSymbol {
   std::int64_t weight = 0;
   explicit InnerSymbol(std::size_t s)
       : symbol(s), word(s / kDigitsPerWord), digit(s % kDigitsPerWord), weight(digit_weight(digit)) {}
-  int exponent(const Key& k) const { return unpack_word(k.mono[word])[digit]; }
+  // One digit of the balanced radix: the lower digits sum to L with |L| <= (weight − 1)/2,
+  // so floor((w + (weight − 1)/2) / weight) is the word above them, whose last digit this is.
+  int exponent(const Key& k) const {
+    const std::int64_t v = k.mono[word] + (weight - 1) / 2;
+    const std::int64_t above = v >= 0 ? v / weight : -((-v + weight - 1) / weight);
+    std::int64_t r = above % kRadix;
+    if (r > kDigitMax) r -= kRadix;
+    if (r < -kDigitMax) r += kRadix;
+    return static_cast<int>(r);
+  }
   Key outer(const Key& k, int e) const {
     Key o = k;
     o.mono[word] -= e * weight;
@@ -496,36 +505,43 @@ struct Groups {
   std::size_t size(std::size_t g) const { return begin[g + 1] - begin[g]; }
 };
 
+// Groups in the order of their first terms, terms in their order (both canonical, hence
+// deterministic), found by hashing the outer keys rather than sorting.
 Groups group_terms(const Series& s, const InnerSymbol& x) {
   const auto& terms = s.terms();
-  std::vector<std::pair<Key, int>> split(terms.size());
-  std::vector<std::uint32_t> order(terms.size());
+  Groups g;
+  std::vector<std::uint32_t> group_of(terms.size());
+  std::vector<int> exponent(terms.size());
+  std::vector<std::uint32_t> count;
+  KeyMap<std::uint32_t> index(terms.size());
+  g.min_exponent = INT32_MAX;
+  g.max_exponent = INT32_MIN;
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const int e = x.exponent(terms[i].key);
-    split[i] = {x.outer(terms[i].key, e), e};
-    order[i] = static_cast<std::uint32_t>(i);
-  }
-  std::sort(order.begin(), order.end(), [&](std::uint32_t i, std::uint32_t j) {
-    if (!(split[i].first == split[j].first)) return split[i].first < split[j].first;
-    return split[i].second < split[j].second;
-  });
-  Groups g;
-  g.min_exponent = terms.empty() ? 0 : split[order[0]].second;
-  g.max_exponent = g.min_exponent;
-  for (const auto& [k, e] : split) {
+    exponent[i] = e;
     g.min_exponent = std::min(g.min_exponent, e);
     g.max_exponent = std::max(g.max_exponent, e);
-  }
-  for (std::size_t n = 0; n < order.size(); ++n) {
-    const auto& [k, e] = split[order[n]];
-    if (n == 0 || !(k == g.outer.back())) {
-      g.outer.push_back(k);
-      g.begin.push_back(static_cast<std::uint32_t>(n));
+    const Key outer = x.outer(terms[i].key, e);
+    std::uint32_t& id = index[outer];
+    if (id == 0) {
+      g.outer.push_back(outer);
+      count.push_back(0);
+      id = static_cast<std::uint32_t>(g.outer.size());
     }
-    g.term.push_back(order[n]);
-    g.exponent.push_back(e - g.min_exponent);
+    group_of[i] = id - 1;
+    ++count[id - 1];
   }
-  g.begin.push_back(static_cast<std::uint32_t>(order.size()));
+  if (terms.empty()) g.min_exponent = g.max_exponent = 0;
+  g.begin.assign(g.outer.size() + 1, 0);
+  for (std::size_t k = 0; k < count.size(); ++k) g.begin[k + 1] = g.begin[k] + count[k];
+  std::vector<std::uint32_t> next(g.begin.begin(), g.begin.end() - 1);
+  g.term.resize(terms.size());
+  g.exponent.resize(terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const std::uint32_t slot = next[group_of[i]]++;
+    g.term[slot] = static_cast<std::uint32_t>(i);
+    g.exponent[slot] = exponent[i] - g.min_exponent;
+  }
   return g;
 }
 

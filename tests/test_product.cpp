@@ -392,7 +392,7 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
   // Series dense in the exponent of one symbol (cI from 0 to 6, or M, a3, kappa — first,
   // last and middle digits of their packed word — over negative and positive exponents: the
   // inner symbol of the grouped product, chosen by the kernel from the operands) are
-  // multiplied group by group once a product has more than 2^14 pairs. Splitting f into
+  // multiplied group by group once a product has more than 2^12 pairs. Splitting f into
   // pieces of fewer pairs gives the flat product of each piece: f g = Σ f_i g, in every
   // accumulator tier, on one thread and on two (above 2^18 pairs).
   RandomSeries gen(1300);
@@ -416,12 +416,12 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
         {"kappa", -3, 5, 1}}) {
     const Series f = dense(inner, lo, hi, harmonics), g = dense(inner, lo, hi, 1);
     ASSERT_GT(f.size() * g.size(), std::size_t(1) << 14);
-    std::vector<std::vector<TermSpec>> chunks((f.size() * g.size() >> 13) + 1);
+    std::vector<std::vector<TermSpec>> chunks((f.size() * g.size() >> 11) + 1);
     for (std::size_t i = 0; i < f.size(); ++i) chunks[i % chunks.size()].push_back(f.unpack(f.terms()[i]));
     Series sum(S), split(S);
     for (const auto& c : chunks) {
       const Series fi(S, c);
-      ASSERT_LT(fi.size() * g.size(), std::size_t(1) << 14);
+      ASSERT_LT(fi.size() * g.size(), std::size_t(1) << 12);
       sum += fi;
       split += fi * g;
     }

@@ -584,8 +584,8 @@ std::vector<double> group_sizes(const Series& s, std::size_t symbol_count) {
 
 // Below this many pair products grouping the operands costs more than it saves; and a
 // symbol is worth grouping by only if it makes pairs of groups of at least this many pairs.
-constexpr std::size_t kGroupedPairs = 1u << 14;
-constexpr double kMinPairsPerGroupPair = 6.0;
+constexpr std::size_t kGroupedPairs = 1u << 12;
+constexpr double kMinPairsPerGroupPair = 3.0;
 
 // The inner symbol for a fused sum, chosen on its largest operands; none if no symbol
 // gives large enough groups.

@@ -920,6 +920,83 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
   return true;
 }
 
+// The 256-bit tier's input straight from the coefficients: in the high orders most are
+// small (64-bit numerator and denominator) although their common denominator makes the
+// numerators exceed 64 bits, so the numerators are formed in 128 bits, without GMP (only
+// the per-product denominators and scales use it). False if a coefficient is not small,
+// or a numerator or scale needs more than 126 bits, or D more than 254.
+bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerProduct<Int256Tier>>& out, Wide& wide_D) {
+  constexpr int128 kLimit = int128(1) << 126;
+  struct Numerators {
+    const Series* s;
+    std::vector<int128> n;
+    int128 D;
+  };
+  std::vector<Numerators> cache;
+  auto numerators = [&](const Series* s) -> const Numerators* {
+    for (const auto& c : cache)
+      if (c.s == s) return &c;
+    Numerators c{s, {}, 1};
+    std::int64_t last = 1;
+    for (const auto& t : s->terms()) {
+      if (!t.coef.is_small()) return nullptr;
+      const std::int64_t d = t.coef.small_den();
+      if (d == last || c.D % d == 0) continue;
+      last = d;
+      const auto g = std::gcd(static_cast<std::int64_t>(c.D % d), d);
+      if (__builtin_mul_overflow(c.D / g, static_cast<int128>(d), &c.D) || c.D >= kLimit) return nullptr;
+    }
+    c.n.reserve(s->size());
+    std::int64_t den = 1;
+    int128 quotient = c.D;
+    for (const auto& t : s->terms()) {
+      if (t.coef.small_den() != den) {
+        den = t.coef.small_den();
+        quotient = c.D / den;
+      }
+      int128 n;
+      if (__builtin_mul_overflow(quotient, static_cast<int128>(t.coef.small_num()), &n) || n >= kLimit || n <= -kLimit)
+        return nullptr;
+      c.n.push_back(n);
+    }
+    cache.push_back(std::move(c));
+    return &cache.back();
+  };
+  auto to_mpz_128 = [](int128 v) {
+    const uint128 m = magnitude(v);
+    mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
+    z <<= 64;
+    z += static_cast<unsigned long>(static_cast<std::uint64_t>(m));
+    return v < 0 ? mpz_class(-z) : z;
+  };
+  mpz_class D = 1;
+  std::vector<mpz_class> dens;
+  for (const auto& t : terms) {
+    if (!t.factor.is_small()) return false;
+    const Numerators* a = numerators(t.a);
+    if (!a) return false;
+    const int128 Da = a->D;
+    std::vector<int128> na = a->n;  // copied before the cache may grow
+    const Numerators* b = numerators(t.b);
+    if (!b) return false;
+    mpz_class den = to_mpz_128(Da) * to_mpz_128(b->D) * 2 * t.factor.small_den();
+    mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), den.get_mpz_t());
+    dens.push_back(std::move(den));
+    out.push_back({t.a, t.b, std::move(na), b->n, 0});
+  }
+  if (mpz_sizeinbase(D.get_mpz_t(), 2) > 254) return false;
+  mpz_export(wide_D.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const mpz_class scale = D / dens[k] * terms[k].factor.small_num();
+    if (mpz_sizeinbase(scale.get_mpz_t(), 2) > 126) return false;
+    std::uint64_t limbs[2] = {0, 0};
+    mpz_export(limbs, nullptr, -1, sizeof(std::uint64_t), 0, 0, scale.get_mpz_t());
+    const int128 m = static_cast<int128>((static_cast<uint128>(limbs[1]) << 64) | limbs[0]);
+    out[k].scale = sgn(scale) < 0 ? -m : m;
+  }
+  return true;
+}
+
 std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {
   const auto& circles = symbols.circle_pairs();
   std::size_t pairs = 0;
@@ -940,11 +1017,17 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet&
       return accumulate<Int128Tier>(wide, D, circles, inner);
     }
   } catch (const Overflow&) {
-    mpz_class D;
-    const auto big = big_form(terms, D);
     std::vector<IntegerProduct<Int256Tier>> wide;
     Wide wide_D;
-    if (wide_form(big, D, wide, wide_D)) try {
+    const bool direct = direct_wide_form(terms, wide, wide_D);
+    if (direct) try {
+        return accumulate<Int256Tier>(wide, wide_D, circles, inner);
+      } catch (const Overflow&) {
+      }
+    mpz_class D;
+    const auto big = big_form(terms, D);
+    wide.clear();
+    if (!direct && wide_form(big, D, wide, wide_D)) try {
         return accumulate<Int256Tier>(wide, wide_D, circles, inner);
       } catch (const Overflow&) {
       }

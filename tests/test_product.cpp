@@ -18,6 +18,22 @@ namespace {
 using namespace deprit;
 using namespace deprit::testing;
 
+// f g as Σ f_i g over `parts` pieces f_i of f, each product below `max_pairs` pairs (so done
+// by another path of the kernel: unthreaded, or flat); checks that the pieces add up to f.
+Series split_product(const Series& f, const Series& g, std::size_t parts, std::size_t max_pairs) {
+  std::vector<std::vector<TermSpec>> chunks(parts);
+  for (std::size_t i = 0; i < f.size(); ++i) chunks[i % parts].push_back(f.unpack(f.terms()[i]));
+  Series sum(f.symbols()), split(f.symbols());
+  for (const auto& c : chunks) {
+    const Series fi(f.symbols(), c);
+    EXPECT_LT(fi.size() * g.size(), max_pairs);
+    sum += fi;
+    split += fi * g;
+  }
+  EXPECT_EQ(sum, f);
+  return split;
+}
+
 class ProductTest : public ::testing::Test {
  protected:
   SymbolSetPtr S = attitude::symbol_set();
@@ -366,17 +382,7 @@ TEST_F(ProductTest, LargeProductsEqualSumsOfSmallerProducts) {
   };
   const Series f = dense(), g = dense();
   ASSERT_GT(f.size() * g.size(), std::size_t(1) << 18);
-  const std::size_t parts = 4;
-  std::vector<std::vector<TermSpec>> chunks(parts);
-  for (std::size_t i = 0; i < f.size(); ++i) chunks[i % parts].push_back(f.unpack(f.terms()[i]));
-  Series sum(S), split(S);
-  for (const auto& c : chunks) {
-    const Series fi(S, c);
-    ASSERT_LT(fi.size() * g.size(), std::size_t(1) << 18);
-    sum += fi;
-    split += fi * g;
-  }
-  ASSERT_EQ(sum, f);
+  const Series split = split_product(f, g, 4, std::size_t(1) << 18);
   EXPECT_EQ(f * g, split);
   EXPECT_EQ(g * f, split);
   const ExactPoint p = random_exact_point(gen);
@@ -416,16 +422,7 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
         {"kappa", -3, 5, 1}}) {
     const Series f = dense(inner, lo, hi, harmonics), g = dense(inner, lo, hi, 1);
     ASSERT_GT(f.size() * g.size(), std::size_t(1) << 14);
-    std::vector<std::vector<TermSpec>> chunks((f.size() * g.size() >> 11) + 1);
-    for (std::size_t i = 0; i < f.size(); ++i) chunks[i % chunks.size()].push_back(f.unpack(f.terms()[i]));
-    Series sum(S), split(S);
-    for (const auto& c : chunks) {
-      const Series fi(S, c);
-      ASSERT_LT(fi.size() * g.size(), std::size_t(1) << 12);
-      sum += fi;
-      split += fi * g;
-    }
-    ASSERT_EQ(sum, f);
+    const Series split = split_product(f, g, (f.size() * g.size() >> 11) + 1, std::size_t(1) << 12);
     EXPECT_EQ(f * g, split) << inner << " " << harmonics;
     EXPECT_EQ(g * f, split) << inner << " " << harmonics;
     EXPECT_EQ(normal_form_violation(f * g), "");

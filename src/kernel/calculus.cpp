@@ -126,13 +126,10 @@ class IntegerBuilder {
  public:
   IntegerBuilder(const SymbolSetPtr& symbols, std::size_t expected) : symbols_(symbols), map_(expected) {}
   void add(const Digits& exponents, std::int64_t argument, bool is_sin, int128 coef) {
-    if (coef == 0) return;
-    if (argument < 0) {
-      argument = -argument;
-      if (is_sin) coef = -coef;
-    }
-    if (argument == 0 && is_sin) return;
-    const std::int64_t trig = Key::make_trig(argument, is_sin);
+    std::int64_t trig;
+    bool negate;
+    if (coef == 0 || !detail::canonical_trig(argument, is_sin, trig, negate)) return;
+    if (negate) coef = -coef;
     const auto& circles = symbols_->circle_pairs();
     auto accumulate = [&](int128& acc, int128 c) {
       if (__builtin_add_overflow(acc, c, &acc)) throw IntegerOverflow{};
@@ -162,26 +159,6 @@ class IntegerBuilder {
   detail::KeyMap<int128> map_;
 };
 
-// The common denominator of f's coefficients and their numerators over it.
-bool small_numerators(const Series& f, std::vector<std::int64_t>& nums, std::int64_t& D) {
-  D = 1;
-  std::int64_t last = 1;
-  for (const auto& t : f.terms()) {
-    if (!t.coef.is_small()) return false;
-    const std::int64_t d = t.coef.small_den();
-    if (d == last || D % d == 0) continue;
-    last = d;
-    if (__builtin_mul_overflow(D / std::gcd(D, d), d, &D)) return false;
-  }
-  nums.clear();
-  nums.reserve(f.size());
-  for (const auto& t : f.terms()) {
-    std::int64_t n;
-    if (__builtin_mul_overflow(t.coef.small_num(), D / t.coef.small_den(), &n)) return false;
-    nums.push_back(n);
-  }
-  return true;
-}
 }  // namespace
 
 Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace& space) {
@@ -227,7 +204,7 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   std::int64_t D;
   bool done = false;
   if (std::all_of(monomial.begin(), monomial.end(), [](const MonomialDerivative& m) { return m.coef.is_integer() && m.coef.is_small(); }) &&
-      small_numerators(f, nums, D)) {
+      detail::integer_numerators(f, nums, D)) {
     try {
       IntegerBuilder b(f.symbols(), 2 * f.size());
       chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {

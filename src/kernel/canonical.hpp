@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "deprit/kernel/key.hpp"
@@ -63,6 +64,34 @@ class KeyMap {
   std::size_t mask_ = 0;
   std::size_t size_ = 0;
 };
+
+// Integer numerators n_i with c_i = n_i / D; false if they do not fit in 64 bits. (The
+// terms of a series share few denominators: each distinct one costs a gcd and a division.)
+inline bool integer_numerators(const Series& s, std::vector<std::int64_t>& nums, std::int64_t& D) {
+  D = 1;
+  std::int64_t last = 1;
+  for (const auto& t : s.terms()) {
+    if (!t.coef.is_small()) return false;
+    const std::int64_t d = t.coef.small_den();
+    if (d == last || D % d == 0) continue;
+    last = d;
+    const std::int64_t g = std::gcd(D, d);
+    if (__builtin_mul_overflow(D / g, d, &D)) return false;
+  }
+  nums.clear();
+  nums.reserve(s.size());
+  std::int64_t den = 1, quotient = D;
+  for (const auto& t : s.terms()) {
+    if (t.coef.small_den() != den) {
+      den = t.coef.small_den();
+      quotient = D / den;
+    }
+    std::int64_t n;
+    if (__builtin_mul_overflow(t.coef.small_num(), quotient, &n)) return false;
+    nums.push_back(n);
+  }
+  return true;
+}
 
 using Digits = std::array<int, kMaxSymbols>;
 
@@ -137,6 +166,16 @@ void reduce_circles(const Digits& d, const std::vector<CirclePair>& circles, std
         reduce_sine_power(r, k + 2 * j, f);
     }
   }
+}
+
+// The canonical trigonometric word of ±argument: cos(−x) = cos x, sin(−x) = −sin x, and
+// sin 0 = 0. Returns false for a vanishing term; sets `negate` when the sign flips.
+inline bool canonical_trig(std::int64_t argument, bool is_sin, std::int64_t& trig, bool& negate) {
+  negate = argument < 0 && is_sin;
+  if (argument < 0) argument = -argument;
+  if (argument == 0 && is_sin) return false;
+  trig = Key::make_trig(argument, is_sin);
+  return true;
 }
 
 // Accumulates terms given with unreduced monomials and any trig sign; finish() returns

@@ -28,6 +28,7 @@ namespace deprit {
 namespace {
 using i128 = int128;
 using detail::Digits;
+using detail::integer_numerators;
 using detail::KeyMap;
 
 struct Overflow {};
@@ -79,34 +80,6 @@ void check_product_range(const SymbolSet& syms, const Extremes& a, const Extreme
   for (std::size_t j = 0; j < syms.angle_count(); ++j)
     if (a.multiplier[j] + b.multiplier[j] > kDigitMax)
       throw std::overflow_error("product: multiplier of '" + syms.angles()[j] + "' would leave [-127, 127]");
-}
-
-// Integer numerators n_i with c_i = n_i / D; false if they do not fit in 64 bits. (The
-// terms of a series share few denominators: each distinct one costs a gcd and a division.)
-bool integer_numerators(const Series& s, std::vector<std::int64_t>& nums, std::int64_t& D) {
-  D = 1;
-  std::int64_t last = 1;
-  for (const auto& t : s.terms()) {
-    if (!t.coef.is_small()) return false;
-    const std::int64_t d = t.coef.small_den();
-    if (d == last || D % d == 0) continue;
-    last = d;
-    const std::int64_t g = std::gcd(D, d);
-    if (__builtin_mul_overflow(D / g, d, &D)) return false;
-  }
-  nums.clear();
-  nums.reserve(s.size());
-  std::int64_t den = 1, quotient = D;
-  for (const auto& t : s.terms()) {
-    if (t.coef.small_den() != den) {
-      den = t.coef.small_den();
-      quotient = D / den;
-    }
-    std::int64_t n;
-    if (__builtin_mul_overflow(t.coef.small_num(), quotient, &n)) return false;
-    nums.push_back(n);
-  }
-  return true;
 }
 
 // Calls add(key, sign) for the (up to) two terms of the product of keys a and b, with

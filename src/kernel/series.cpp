@@ -25,14 +25,10 @@ std::int64_t binomial(int n, int k) {
 }
 
 void SeriesBuilder::add(const Digits& exponents, std::int64_t argument, bool is_sin, const Rational& coef) {
-  if (coef.is_zero()) return;
-  Rational c = coef;
-  if (argument < 0) {
-    argument = -argument;
-    if (is_sin) c = -c;
-  }
-  if (argument == 0 && is_sin) return;
-  const std::int64_t trig = Key::make_trig(argument, is_sin);
+  std::int64_t trig;
+  bool negate;
+  if (coef.is_zero() || !canonical_trig(argument, is_sin, trig, negate)) return;
+  const Rational c = negate ? -coef : coef;
   const auto& circles = symbols_->circle_pairs();
   if (is_reduced(exponents, circles)) {
     map_[Key{pack_monomial(exponents), trig}] += c;

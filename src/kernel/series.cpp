@@ -1,6 +1,7 @@
 #include "deprit/kernel/series.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <stdexcept>
 
@@ -10,8 +11,23 @@ namespace deprit {
 
 namespace detail {
 
+namespace {
+// Pascal's triangle to row 63, the largest the circle reduction needs (q <= 127 / 2); its
+// entries reach C(63, 31) < 2^60. Immutable, built at compile time.
+constexpr int kPascalRows = 64;
+constexpr auto kPascal = [] {
+  std::array<std::array<std::int64_t, kPascalRows>, kPascalRows> c{};
+  for (int n = 0; n < kPascalRows; ++n) {
+    c[n][0] = 1;
+    for (int k = 1; k <= n; ++k) c[n][k] = c[n - 1][k - 1] + (k < n ? c[n - 1][k] : 0);
+  }
+  return c;
+}();
+}  // namespace
+
 std::int64_t binomial(int n, int k) {
   if (k < 0 || k > n) return 0;
+  if (n < kPascalRows) return kPascal[static_cast<std::size_t>(n)][static_cast<std::size_t>(k)];
   k = std::min(k, n - k);
   std::int64_t r = 1;
   for (int i = 1; i <= k; ++i) {

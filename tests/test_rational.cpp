@@ -212,14 +212,15 @@ TEST(Rational, FractionsOfWideIntegersAgainstMpq) {
     return negative ? mpz_class(-z) : z;
   };
   for (int iter = 0; iter < 3000; ++iter) {
+    // common <= 2^3 3^3 5^3 7^3 < 2^24; n < 2^64 · 2^38 · 2^24 and d likewise, below 2^126.
     int128 common = 1;
     for (int p : {2, 3, 5, 7})
-      for (int k = static_cast<int>(rng() % 9); k > 0; --k) common *= p;
-    const int shift_n = static_cast<int>(rng() % 100), shift_d = static_cast<int>(rng() % (iter % 2 ? 30 : 80));
-    int128 n = static_cast<int128>(rng() >> (rng() % 60)) << (shift_n % 60);
+      for (int k = static_cast<int>(rng() % 4); k > 0; --k) common *= p;
+    const int shift_n = static_cast<int>(rng() % 39), shift_d = static_cast<int>(rng() % (iter % 2 ? 10 : 39));
+    int128 n = static_cast<int128>(rng() >> (rng() % 60)) << shift_n;
     n = n * common;
     if (rng() % 2) n = -n;
-    int128 d = static_cast<int128>((rng() >> (rng() % 63)) | 1) << (shift_d % 40);
+    int128 d = static_cast<int128>((rng() >> (rng() % 63)) | 1) << shift_d;
     d = d * common;
     if (rng() % 7 == 0) d = -d;
     if (rng() % 11 == 0) n = 0;

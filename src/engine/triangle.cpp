@@ -1,11 +1,10 @@
 #include "deprit/engine/triangle.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <stdexcept>
-#include <thread>
 
 #include "deprit/kernel/calculus.hpp"
+#include "deprit/kernel/parallel.hpp"
 #include "triangle_table.hpp"
 
 namespace deprit {
@@ -21,7 +20,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
     return static_cast<std::size_t>(m) < H.size() ? H[static_cast<std::size_t>(m)] : Series(space.symbols());
   };
   NormalForm nf;
-  Triangle T(space, nf.W, {}, std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8));
+  Triangle T(space, nf.W, {}, hardware_threads());
   T.extend(H_at(0));
   nf.K.push_back(H_at(0));
   for (int n = 1; n <= order; ++n) {

@@ -3,15 +3,13 @@
 #pragma once
 
 #include <algorithm>
-#include <atomic>
 #include <deque>
-#include <exception>
-#include <thread>
 #include <functional>
 #include <stdexcept>
 #include <vector>
 
 #include "deprit/kernel/calculus.hpp"
+#include "deprit/kernel/parallel.hpp"
 
 namespace deprit::detail {
 
@@ -49,34 +47,20 @@ class Triangle {
     T_.emplace_back();
     T_[0].emplace_back(std::move(input), space_);
     for (std::size_t k = 0; k < std::min<std::size_t>(known(), static_cast<std::size_t>(n)); ++k) generator(k);
-    std::vector<Series> sums(static_cast<std::size_t>(n) + 1, Series(space_.symbols()));
-    std::atomic<int> next{1};
-    std::vector<std::exception_ptr> errors(threads_);
-    auto work = [&](std::size_t t) {
-      try {
-        for (int i = next++; i <= n; i = next++) sums[static_cast<std::size_t>(i)] = brackets(i, n - i);
-      } catch (...) {
-        errors[t] = std::current_exception();
-        next = n + 1;
-      }
-    };
-    {
-      // A thread costs tens of microseconds: only diagonals of many term pairs get more.
-      std::size_t pairs = 0;
-      for (int i = 1; i <= n; ++i)
-        for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < known(); ++k)
-          pairs += T_[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(n - i - k)].series().size() *
-                   generator(static_cast<std::size_t>(k)).series().size();
-      const std::size_t threads = pairs < kParallelDiagonalPairs ? 1 : std::min<std::size_t>(threads_, static_cast<std::size_t>(n));
-      std::vector<std::jthread> workers;
-      for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
-      work(0);
-    }
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    // A thread costs tens of microseconds: only diagonals of many term pairs get more.
+    std::size_t pairs = 0;
+    for (int i = 1; i <= n; ++i)
+      for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < known(); ++k)
+        pairs += T_[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(n - i - k)].series().size() *
+                 generator(static_cast<std::size_t>(k)).series().size();
+    std::vector<Series> sums(static_cast<std::size_t>(n), Series(space_.symbols()));  // entry i at i − 1
+    parallel_for(sums.size(), pairs < kParallelDiagonalPairs ? 1 : threads_, [&](std::size_t k) {
+      const int i = static_cast<int>(k) + 1;
+      sums[k] = brackets(i, n - i);
+    });
     for (int i = 1; i <= n; ++i) {
       const auto row = static_cast<std::size_t>(i);
-      Series e = T_[row - 1][static_cast<std::size_t>(n - i + 1)].series() + sums[row];
+      Series e = T_[row - 1][static_cast<std::size_t>(n - i + 1)].series() + sums[row - 1];
       if (i == 1 && first_bracket_ && static_cast<std::size_t>(n - 1) < known())
         e += first_bracket_(generator(static_cast<std::size_t>(n - 1)));  // C(n − 1, n − 1) = 1
       T_[row].emplace_back(std::move(e), space_);

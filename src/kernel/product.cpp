@@ -22,6 +22,7 @@
 #include <type_traits>
 
 #include "canonical.hpp"
+#include "deprit/kernel/parallel.hpp"
 
 namespace deprit {
 
@@ -382,8 +383,6 @@ void accumulate_rows(const std::vector<IntegerProduct<Tier>>& products, std::siz
 // Below this many pair products a second thread costs more than it saves.
 constexpr std::size_t kParallelPairs = 1u << 18;
 
-std::size_t hardware_threads() { return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8); }
-
 // Runs work(t, first, last) for t = 0, 1, ... over `threads` chunks of [0, units) of about
 // equal weight (weight(u): the pair products of unit u), chunk 0 on the calling thread.
 template <class Weight, class Work>
@@ -594,7 +593,6 @@ class Rows {
   void for_each(F&& f) {
     index_.for_each([&](const Key& k, std::uint32_t r) { f(k, cells_.data() + (r - 1) * width_); });
   }
-  std::size_t width() const { return width_; }
 
  private:
   std::size_t width_;

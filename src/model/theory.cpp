@@ -1,12 +1,9 @@
 #include "deprit/model/theory.hpp"
 
-#include <algorithm>
-#include <atomic>
-#include <exception>
 #include <stdexcept>
-#include <thread>
 
 #include "deprit/engine/transformation.hpp"
+#include "deprit/kernel/parallel.hpp"
 
 namespace deprit::attitude {
 
@@ -20,34 +17,18 @@ void add_transformations(int stage, const std::vector<Series>& W, int order, con
   constexpr std::size_t kJobs = 2 * kVariables.size();  // direct, then inverse
   std::vector<Series> deltas(kJobs, Series(symbols));
   const std::vector<Gradient> generator = generator_gradients(W, space);
-  std::vector<std::exception_ptr> errors(kJobs);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t job; (job = next++) < kJobs;) {
-      try {
-        const bool direct = job < kVariables.size();
-        const std::size_t v = job % kVariables.size();
-        const CanonicalCoordinate xi{v < 3 ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, v % 3};
-        const auto terms =
-            direct ? direct_transformation(xi, generator, space, order) : inverse_transformation(xi, generator, space, order);
-        Rational factorial(1);
-        for (std::size_t n = 0; n < terms.size(); ++n) {
-          factorial *= Rational(static_cast<std::int64_t>(n + 1));
-          deltas[job] += terms[n] / factorial;
-        }
-      } catch (...) {
-        errors[job] = std::current_exception();
-      }
+  parallel_for(kJobs, hardware_threads(), [&](std::size_t job) {
+    const bool direct = job < kVariables.size();
+    const std::size_t v = job % kVariables.size();
+    const CanonicalCoordinate xi{v < 3 ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, v % 3};
+    const auto terms =
+        direct ? direct_transformation(xi, generator, space, order) : inverse_transformation(xi, generator, space, order);
+    Rational factorial(1);
+    for (std::size_t n = 0; n < terms.size(); ++n) {
+      factorial *= Rational(static_cast<std::int64_t>(n + 1));
+      deltas[job] += terms[n] / factorial;
     }
-  };
-  {
-    const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kJobs);
-    std::vector<std::jthread> workers;
-    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work);
-    work();
-  }
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  });
   for (std::size_t job = 0; job < kJobs; ++job) {
     std::string name = "T";  // appended piecewise: GCC 12 misreports -Wrestrict on a + chain
     name += std::to_string(stage);

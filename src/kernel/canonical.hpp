@@ -40,6 +40,11 @@ class KeyMap {
     }
   }
   std::size_t size() const noexcept { return size_; }
+  // Room for n keys without growing. (A table larger than its contents costs its page
+  // faults when it is first written, so callers size it from a count, not a bound.)
+  void reserve(std::size_t n) {
+    if (capacity_for(n) > slots_.size()) rehash(capacity_for(n));
+  }
   template <class F>
   void for_each(F&& f) {
     for (auto& s : slots_)

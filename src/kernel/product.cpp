@@ -601,10 +601,11 @@ class Rows {
 };
 
 // Calls emit(key, exponents, value) for each non-zero accumulated term (unreduced
-// monomials), so that the caller can reduce the terms without an intermediate map.
-template <class Tier, class Emit>
+// monomials), so that the caller can reduce the terms without an intermediate map;
+// reserve(n) first, with their number n.
+template <class Tier, class Reserve, class Emit>
 void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const InnerSymbol& inner,
-                        std::size_t sizes, Emit&& emit) {
+                        std::size_t sizes, Reserve&& reserve, Emit&& emit) {
   using Acc = typename Tier::Acc;
   using Num = typename Tier::Num;
   // One grouping per distinct operand (the derivatives of one entry enter several products).
@@ -704,6 +705,11 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
       for (std::size_t e = 0; e < width; ++e)
         if (src[e] != 0) Tier::addmul(dst[e], src[e], Num(1), +1);
     });
+  std::size_t nonzero = 0;
+  rows[0].for_each([&](const Key&, Acc* row) {
+    nonzero += static_cast<std::size_t>(std::count_if(row, row + width, [](const Acc& v) { return v != 0; }));
+  });
+  reserve(nonzero);
   rows[0].for_each([&](const Key& k, Acc* row) {
     Digits d = detail::unpack_monomial(k);  // once per row: the cells differ in one digit
     for (std::size_t e = 0; e < width; ++e)
@@ -725,16 +731,18 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
   }
   const auto ratio = [&](const Acc& v) { return Tier::ratio(v, D); };
   const std::size_t expected = std::min(2 * pairs, 4 * sizes + 64);
+  const auto reserve = [](KeyMap<Acc>& map) { return [&map](std::size_t n) { map.reserve(n); }; };
   if (circles.empty()) {
-    KeyMap<Acc> raw(expected);
+    KeyMap<Acc> raw(inner ? 0 : expected);
     if (inner)
-      accumulate_grouped(products, *inner, sizes, [&](const Key& k, const Digits&, Acc& v) { raw[k] = std::move(v); });
+      accumulate_grouped(products, *inner, sizes, reserve(raw),
+                         [&](const Key& k, const Digits&, Acc& v) { raw[k] = std::move(v); });
     else
       accumulate_flat(products, pairs, sizes, raw);
     return collect(raw, ratio);
   }
   // Each distinct unreduced monomial is reduced once (see the top of this file).
-  KeyMap<Acc> reduced(expected);
+  KeyMap<Acc> reduced(0);
   auto reduce_digits = [&](const Key& k, const Digits& d, Acc& v) {
     if (detail::is_reduced(d, circles)) {
       Tier::addmul(reduced[k], v, typename Tier::Num(1), +1);
@@ -745,10 +753,11 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
     });
   };
   if (inner) {
-    accumulate_grouped(products, *inner, sizes, reduce_digits);
+    accumulate_grouped(products, *inner, sizes, reserve(reduced), reduce_digits);
   } else {
     KeyMap<Acc> raw(expected);
     accumulate_flat(products, pairs, sizes, raw);
+    reduced.reserve(raw.size());
     raw.for_each([&](const Key& k, Acc& v) {
       if (v != 0) reduce_digits(k, detail::unpack_monomial(k), v);
     });

@@ -637,9 +637,9 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
   }
   const std::size_t width = static_cast<std::size_t>(hi - lo) + 1;
   const std::size_t threads = pairs < kParallelPairs ? 1 : hardware_threads();
-  const std::size_t expected = std::min(2 * pairs, 4 * sizes + 64) / width + 16;
+  const std::size_t expected = sizes / (width * threads) + 16;
   std::vector<Rows<Acc>> rows;
-  for (std::size_t t = 0; t < threads; ++t) rows.emplace_back(width, expected / threads + 16);
+  for (std::size_t t = 0; t < threads; ++t) rows.emplace_back(width, expected);
 
   auto run = [&](auto mac) {
     using Mac = decltype(mac);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <cstdlib>
+#include <malloc.h>
 #include <unistd.h>
 #include <numbers>
 #include <sstream>
@@ -338,6 +339,11 @@ void generate(const GenerateOptions& o, bool quiet) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A theory is built by thousands of products whose tables of up to hundreds of MB live
+  // for one product each. glibc would return each to the system and take it back from
+  // zeroed pages, a page fault per 4 KiB: keep freed memory in the process instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"deprit: Deprit's Lie-transform method for the attitude of an oblate satellite under gravity-gradient "
                "torque (San-Juan, Lopez & Lopez 2012)"};
   app.require_subcommand(1);

@@ -48,6 +48,7 @@ add_library(deprit
   src/io/circle_polynomial.cpp
   src/model/attitude.cpp
   src/model/theory.cpp
+  src/model/gauge.cpp
   src/model/cases.cpp
   src/model/theory_document.cpp
   src/numerics/comparison.cpp

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test file per source unit.
 set(DEPRIT_TESTS
   test_rational test_key test_parallel test_series test_product test_calculus test_evaluate test_substitute
-  test_text test_latex test_circle_polynomial test_theory_document test_json test_attitude test_homological test_triangle test_averaging test_transformation test_theory)
+  test_text test_latex test_circle_polynomial test_theory_document test_json test_attitude test_homological test_gauge test_triangle test_averaging test_transformation test_theory)
 list(APPEND DEPRIT_TESTS test_rigid_body)
 foreach(t IN LISTS DEPRIT_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
@@ -80,7 +80,8 @@ deprit_cli_error(order_not_integer "order" generate --order 2.5 --out ${CMAKE_CU
 deprit_cli_error(order_too_high "order" generate --order 31 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
 deprit_cli_error(unknown_case "case" mean --case test3)
 deprit_cli_error(unknown_gauge "gauge" mean --case test1 --gauge average)
-deprit_cli_error(gauge_paper_unavailable "gauge 'paper' is not available" generate --order 4 --gauge paper --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
+add_test(NAME cli_generate_gauge_paper COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate-gauge -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_gauge.cmake)
 deprit_cli_error(bad_gm "gm" mean --case test1 --gm -1)
 deprit_cli_error(unknown_subcommand "" frobnicate)
 add_test(NAME cli_mean_json COMMAND deprit_cli mean --case test1 --json)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "deprit/engine/transformation.hpp"
@@ -158,7 +159,7 @@ FirstStage first_stage_in_gauge(const attitude::Theory& t, int order, const Gaug
   for (int m = 1; m <= order; ++m) {
     stage.W.emplace_back(t.symbols);  // W_m = 0 while H̃_m is computed
     const Series known = lie_transform(H, stage.W, space, m)[static_cast<std::size_t>(m)];
-    HomologicalSolution sol = solver.solve(known);
+    HomologicalSolution sol = solver.solve(known, m);
     stage.W.back() = sol.W + gauge(m, sol.W);
     stage.K.push_back(std::move(sol.K));
   }
@@ -226,6 +227,52 @@ TEST(Theory, PrintedK04IsTheZeroMeanOnePlusOneMuFreeTermOfW3) {
   // The gauged generator is a normal form: the Lie transform of (3.1) by it is K_{0,0} … K_{0,4}.
   const auto transformed = lie_transform({t.H.begin(), t.H.end()}, stage.W, attitude::phase_space(t.symbols), 4);
   for (std::size_t m = 0; m < stage.K.size(); ++m) EXPECT_TRUE(transformed[m] == stage.K[m]) << "order " << m;
+}
+
+const Series& transformation(const attitude::Theory& t, const std::string& name) {
+  for (const auto& [n, f] : t.transformations)
+    if (n == name) return f;
+  throw std::out_of_range("no transformation " + name);
+}
+
+TEST(Theory, PaperGaugeReproduces35) {
+  // build_theory(…, Gauge::paper), as `deprit generate --gauge paper`: the first
+  // transformation's generator that (3.5) implies (model/gauge.hpp). Its K_{0,0} … K_{0,4}
+  // are the printed ones, the n²κ cos 2ℓ′ term included; its generator is the zero-mean one
+  // plus the φ_3 transcribed from the paper, the same as the test's own construction above;
+  // (3.7), (3.9) and their continuation do not change, the transformation equations do.
+  const auto& zero_mean = order4();
+  const attitude::Theory t = attitude::build_theory(4, Gauge::paper, {}, true);
+  PaperFormulas p(t.symbols);
+  EXPECT_EQ(t.gauge, Gauge::paper);
+  expect_same(t.first.K[0], p.K_0(), "K_{0,0}");
+  expect_same(t.first.K[1], p.K_1(), "K_{0,1}");
+  expect_same(t.first.K[2], p.K0_2(), "K_{0,2}");
+  expect_same(t.first.K[3], Series(t.symbols), "K_{0,3}");
+  expect_same(t.first.K[4], p.K0_4(), "K_{0,4}, all of (3.5)");
+  EXPECT_TRUE(t.first.W[0] == zero_mean.first.W[0]);
+  EXPECT_TRUE(t.first.W[1] == zero_mean.first.W[1]);
+  expect_same(t.first.W[2] - zero_mean.first.W[2], p.phi_3(), "phi_3");
+  EXPECT_TRUE(average_over(t.first.W[3], t.symbols->angle_index("mu")).is_zero());  // zero mean from W_4 on
+  const FirstStage stage =
+      first_stage_in_gauge(zero_mean, 4, [&](int m, const Series&) { return m == 3 ? p.phi_3() : Series(t.symbols); });
+  for (std::size_t m = 0; m < stage.W.size(); ++m) EXPECT_TRUE(t.first.W[m] == stage.W[m]) << "W_" << m + 1;
+  for (std::size_t m = 0; m < t.second.K.size(); ++m) EXPECT_TRUE(t.second.K[m] == zero_mean.second.K[m]) << "K_" << m;
+  EXPECT_TRUE(t.n_mu == zero_mean.n_mu);
+  EXPECT_TRUE(t.n_nu == zero_mean.n_nu);
+  EXPECT_TRUE(t.n_ell == zero_mean.n_ell);
+  const attitude::Theory zero_mean_with_transforms = attitude::build_theory(4, Gauge::zero_mean, {}, true);
+  EXPECT_FALSE(transformation(t, "T1_direct_L") == transformation(zero_mean_with_transforms, "T1_direct_L"));
+  EXPECT_FALSE(transformation(t, "T1_inverse_ell") == transformation(zero_mean_with_transforms, "T1_inverse_ell"));
+  EXPECT_TRUE(transformation(t, "T1_direct_M") == transformation(zero_mean_with_transforms, "T1_direct_M"));  // ΔM = −∂W/∂μ
+  // And at order 6, where φ_3 reaches K_{0,5}, K_{0,6} and the second stage's input.
+  const attitude::Theory six = attitude::build_theory(6), six_paper = attitude::build_theory(6, Gauge::paper);
+  EXPECT_FALSE(six_paper.first.K[5] == six.first.K[5]);
+  ASSERT_EQ(six_paper.second.K.size(), six.second.K.size());
+  for (std::size_t m = 0; m < six.second.K.size(); ++m) EXPECT_TRUE(six_paper.second.K[m] == six.second.K[m]) << "K_" << m;
+  EXPECT_TRUE(six_paper.n_mu == six.n_mu);
+  EXPECT_TRUE(six_paper.n_nu == six.n_nu);
+  EXPECT_TRUE(six_paper.n_ell == six.n_ell);
 }
 
 TEST(Theory, NoRuleOnTheValuesOfWAlongMuReproduces35AtEveryOrder) {

@@ -105,7 +105,7 @@ TEST(LieSeries, HoriZeroMeanGeneratorAgreesWithDepritThroughFifthOrder) {
         total[static_cast<std::size_t>(i)] += power[static_cast<std::size_t>(i)];
       }
     }
-    const HomologicalSolution sol = solver.solve(total[static_cast<std::size_t>(m)]);
+    const HomologicalSolution sol = solver.solve(total[static_cast<std::size_t>(m)], m);
     S[static_cast<std::size_t>(m)] = sol.W;
     factorial *= Rational(m);
     const Series K = sol.K * factorial;  // back to the convention K = Σ K_m/m!

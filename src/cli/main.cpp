@@ -338,6 +338,10 @@ void generate(const GenerateOptions& o, bool quiet) {
 }
 }  // namespace
 
+constexpr const char* kGaugeHelp =
+    "Generator gauge: zero-mean, or paper (the first transformation's generator that the printed (3.5) implies, "
+    "docs/errata.md)";
+
 int main(int argc, char** argv) {
   // A theory is built by thousands of products whose tables of up to hundreds of MB live
   // for one product each. glibc would return each to the system and take it back from
@@ -367,7 +371,7 @@ int main(int argc, char** argv) {
   auto* g = app.add_subcommand("generate", "Compute the double-averaged theory to a given order and write DIR/theory.json");
   g->add_option("--order", gen.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
       ->check(CLI::Range(1, attitude::kMaxOrder));
-  g->add_option("--gauge", gen.gauge, "Generator gauge: zero-mean ('paper' is reported unavailable, docs/errata.md)")
+  g->add_option("--gauge", gen.gauge, kGaugeHelp)
       ->check(CLI::IsMember({"zero-mean", "paper"}));
   g->add_option("--out", gen.out, "Output directory")->required();
   g->add_option("--cpp-out", gen.cpp_out, "Directory of the emitted C++ module (default: OUT/cpp; replaced)");
@@ -383,7 +387,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"test1", "test2"}));
   me->add_option("--order", mo.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
       ->check(CLI::Range(1, attitude::kMaxOrder));
-  me->add_option("--gauge", mo.gauge, "Generator gauge: zero-mean ('paper' is reported unavailable, docs/errata.md)")
+  me->add_option("--gauge", mo.gauge, kGaugeHelp)
       ->check(CLI::IsMember({"zero-mean", "paper"}));
   me->add_option("--method", mo.method, "newton: invert the direct transformations; series: the inverse series")
       ->check(CLI::IsMember({"newton", "series"}));

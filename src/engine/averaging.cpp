@@ -19,7 +19,7 @@ Rational factorial_ratio(int top, int bottom) {  // top! / bottom!, top >= botto
 }  // namespace
 
 AveragingStage average_angle(const std::vector<Series>& H, std::size_t angle, const PhaseSpace& space, int order,
-                             Gauge gauge, const Progress& progress) {
+                             const GaugeRule& gauge, const Progress& progress) {
   if (order < 0) throw std::invalid_argument("the order of an averaging stage must be non-negative");
   const std::size_t p = momentum_of(space, angle);
   const std::string& name = space.symbols()->angles()[angle];

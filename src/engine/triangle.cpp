@@ -26,7 +26,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
   for (int n = 1; n <= order; ++n) {
     const auto start = std::chrono::steady_clock::now();
     T.extend(H_at(n));  // with W_n = 0 for now: the last entry is H̃_n
-    HomologicalSolution sol = solver.solve(T.last());
+    HomologicalSolution sol = solver.solve(T.last(), n);
     const Series L0W = solver.apply(sol.W);
     if (!(poisson_bracket(H_at(0), sol.W, space) == L0W))
       throw std::logic_error("the homological operator does not match {H_0, .}: the averaging plan is inconsistent with H_0");

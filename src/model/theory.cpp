@@ -53,10 +53,12 @@ Theory build_theory(int order, Gauge gauge, const TheoryProgress& progress, bool
     return [&progress, stage](int m, std::size_t terms, double s) { progress(stage, m, terms, s); };
   };
   // First transformation: average μ to order N.
-  AveragingStage first = average_angle({H.begin(), H.end()}, mu, space, order, gauge, report(1));
+  AveragingStage first =
+      average_angle({H.begin(), H.end()}, mu, space, order, first_transformation_gauge(gauge, mu), report(1));
   // Second transformation: average ℓ′; K_{0,0} is inert and −nL′ drives, so the
-  // generator reaches order N − 1 (as in the paper for N = 4).
-  AveragingStage second = average_angle(first.K, ell, space, order, gauge, report(2));
+  // generator reaches order N − 1 (as in the paper for N = 4); zero mean under every
+  // gauge (model/gauge.hpp).
+  AveragingStage second = average_angle(first.K, ell, space, order, {}, report(2));
 
   Series K(symbols);
   Rational factorial(1);

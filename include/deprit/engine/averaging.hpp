@@ -26,7 +26,8 @@ struct AveragingStage {
   Series omega;           // the frequency of L₀ = ω ∂/∂θ
 };
 
+// gauge: φ_k of the stage's generator term W_k (empty: zero mean over the angle).
 AveragingStage average_angle(const std::vector<Series>& H, std::size_t angle, const PhaseSpace& space, int order,
-                             Gauge gauge = Gauge::zero_mean, const Progress& progress = {});
+                             const GaugeRule& gauge = {}, const Progress& progress = {});
 
 }  // namespace deprit

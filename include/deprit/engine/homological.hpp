@@ -9,23 +9,22 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
+#include <functional>
 
 #include "deprit/kernel/series.hpp"
 
 namespace deprit {
 
-// The choice of φ_m. It changes the later terms of the normal form of one stage and its
-// transformation equations. In the attitude theory it leaves the double-averaged
-// Hamiltonian (3.7) and the frequencies (3.9) unchanged (docs/engine.md).
-// The paper's K_{0,4} of (3.5) implies a φ_3 that no uniform rule gives, so no "paper"
-// gauge is offered (docs/errata.md).
-enum class Gauge {
-  zero_mean,  // φ_m = 0: generators with zero average over the eliminated angle
-};
+// The choice of φ_m, as a function of the index m of the generator term and of its
+// zero-mean part W_m (the quadrature above). It changes the later terms of the normal form
+// of the stage and its transformation equations; in the attitude theory it leaves the
+// double-averaged Hamiltonian (3.7) and the frequencies (3.9) unchanged (docs/engine.md).
+// The empty rule is φ_m = 0: generators of zero average over the eliminated angle.
+using GaugeRule = std::function<Series(int m, const Series& zero_mean_W)>;
 
-Gauge parse_gauge(const std::string& name);  // "zero-mean"; std::invalid_argument otherwise
-std::string to_string(Gauge gauge);
+// ½[f(θ = 0) + f(θ = π)]: the value at θ = 0 of the harmonics of f even in θ, free of θ.
+// (The φ_3 that the paper's K_{0,4} implies, docs/errata.md.)
+Series even_harmonics_at_zero(const Series& f, std::size_t angle);
 
 struct HomologicalSolution {
   Series K;  // the new Hamiltonian term
@@ -35,22 +34,23 @@ struct HomologicalSolution {
 class HomologicalSolver {
  public:
   // L₀ = omega ∂/∂θ_angle; omega must be a single monomial without trigonometric part.
-  HomologicalSolver(std::size_t angle, Series omega, Gauge gauge = Gauge::zero_mean);
+  HomologicalSolver(std::size_t angle, Series omega, GaugeRule gauge = {});
 
-  // Solves L₀ W = K − known for K and W.
-  HomologicalSolution solve(const Series& known) const;
+  // Solves L₀ W_m = K_m − known for K_m and W_m, m being the index of the generator term
+  // (the gauge rule's argument). std::logic_error if the rule's φ_m depends on θ.
+  HomologicalSolution solve(const Series& known, int m) const;
   // L₀ applied to a series: omega ∂f/∂θ.
   Series apply(const Series& f) const;
 
   std::size_t angle() const noexcept { return angle_; }
   const Series& omega() const noexcept { return omega_; }
-  Gauge gauge() const noexcept { return gauge_; }
+  const GaugeRule& gauge() const noexcept { return gauge_; }
 
  private:
   std::size_t angle_;
   Series omega_;
   std::vector<int> omega_exponents_;
-  Gauge gauge_;
+  GaugeRule gauge_;
 };
 
 }  // namespace deprit

@@ -8,6 +8,7 @@
 
 #include "deprit/engine/averaging.hpp"
 #include "deprit/model/attitude.hpp"
+#include "deprit/model/gauge.hpp"
 
 namespace deprit::attitude {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "deprit/engine/homological.hpp"
+#include "deprit/model/gauge.hpp"
 
 namespace deprit {
 

@@ -472,4 +472,28 @@ TEST_F(ProductTest, HighSinePowersReduceWithLargeBinomials) {
   EXPECT_THROW(sym("cJ", 127) * sym("sJ") * sym("sJ"), std::overflow_error);
 }
 
+TEST_F(ProductTest, RangeOfLargeOperandsIsCheckedOnEveryTerm) {
+  // One term of extreme exponent or multiplier among a hundred ordinary ones (the
+  // extremes of large operands are found from their distinct packed words, in key order):
+  // its square leaves the packed range, and just inside it the product is computed.
+  deprit::testing::RandomSeries random(31);
+  RandomSeriesOptions o;
+  o.terms = 120;
+  const Series base = random(o);
+  ASSERT_GT(base.size(), 64u);  // the sorted path of extremes_of
+  const int ell_mu[] = {1, 1, 0};
+  const std::vector<std::pair<const char*, int>> extremes = {{"kappa", 1}, {"M", -1}, {"a3", 1}, {"cJ", 1}, {"cI", 1}};
+  for (const auto& [name, sign] : extremes) {
+    SCOPED_TRACE(name);
+    const Series out = base + sym(name, sign * 64) * Series::cosine(S, ell_mu);
+    EXPECT_THROW(out * out, std::overflow_error);
+    const Series in = base + sym(name, sign * 60) * Series::cosine(S, ell_mu);
+    EXPECT_NO_THROW(in * in);
+  }
+  const int fast[] = {0, 64, 1}, inside[] = {0, 60, 1};
+  const Series out = base + sym("n") * Series::sine(S, fast), in = base + sym("n") * Series::sine(S, inside);
+  EXPECT_THROW(out * out, std::overflow_error);
+  EXPECT_NO_THROW(in * in);
+}
+
 }  // namespace

@@ -41,21 +41,25 @@ struct Extremes {
 };
 
 // Each distinct packed word is unpacked once: a series has far fewer distinct words in
-// each position (monomials in a few symbols, a few arguments) than terms.
+// each position (monomials in a few symbols, a few arguments) than terms. The terms are
+// in key order — argument, then the monomial words — so repeats are mostly consecutive
+// and are dropped as they come; the arguments come out distinct and need no sort.
 Extremes extremes_of(const Series& s) {
   const auto& syms = *s.symbols();
   const std::size_t ns = syms.symbol_count(), na = syms.angle_count();
   Extremes x;
   std::array<std::vector<std::int64_t>, kMonomialWords + 1> words;
-  for (auto& w : words) w.reserve(s.size());
+  auto push = [](std::vector<std::int64_t>& w, std::int64_t v) {
+    if (w.empty() || w.back() != v) w.push_back(v);
+  };
   for (const auto& t : s.terms()) {
-    for (std::size_t w = 0; w < kMonomialWords; ++w) words[w].push_back(t.key.mono[w]);
-    words[kMonomialWords].push_back(t.key.argument());
+    for (std::size_t w = 0; w < kMonomialWords; ++w) push(words[w], t.key.mono[w]);
+    push(words[kMonomialWords], t.key.argument());
   }
-  if (s.size() > 64)  // below, sorting costs more than it saves
-    for (auto& w : words) {
-      std::sort(w.begin(), w.end());
-      w.erase(std::unique(w.begin(), w.end()), w.end());
+  for (std::size_t w = 0; w < kMonomialWords; ++w)
+    if (words[w].size() > 64) {  // below, sorting costs more than it saves
+      std::sort(words[w].begin(), words[w].end());
+      words[w].erase(std::unique(words[w].begin(), words[w].end()), words[w].end());
     }
   for (std::size_t w = 0; w < kMonomialWords; ++w)
     for (std::int64_t v : words[w]) {

@@ -1,11 +1,16 @@
 # deprit generate --gauge paper against the default zero-mean gauge: the first stage's
 # K1_4 (3.5) and the first transformation's equations differ, the double-averaged K2_m
-# (3.7) and the frequencies (3.9) are the same series. -DDEPRIT=... -DWORK=dir
+# (3.7) and the frequencies (3.9) are the same series; each theory.json records its order
+# and gauge. -DDEPRIT=... -DWORK=dir
 foreach(gauge zero-mean paper)
   execute_process(COMMAND "${DEPRIT}" --quiet generate --order 4 --gauge ${gauge} --no-cpp --out "${WORK}/${gauge}"
     RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "deprit generate --gauge ${gauge}: exit status ${rc}\n${err}")
+  endif()
+  file(READ "${WORK}/${gauge}/theory.json" json)
+  if(NOT json MATCHES "\n  \"properties\": {\"order\": \"4\", \"gauge\": \"${gauge}\"},\n")
+    message(FATAL_ERROR "theory.json of --gauge ${gauge} does not record its order and gauge")
   endif()
 endforeach()
 function(show gauge name out)

@@ -95,6 +95,21 @@ TEST(JsonWrite, ExactOutputOfAnEmptyDocument) {
             "  \"circle_pairs\": [],\n  \"series\": {}\n}\n");
 }
 
+TEST(JsonWrite, PropertiesAreAnObjectOfStringsBeforeTheSeries) {
+  SeriesDocument doc{SymbolSet::make({}, {}), {}, {{"order", "12"}, {"gauge", "paper"}, {"note", "a \"b\"\n\u00e9"}}};
+  EXPECT_EQ(write_series_json(doc),
+            "{\n  \"format\": \"deprit-series-1\",\n  \"symbols\": [],\n  \"angles\": [],\n"
+            "  \"circle_pairs\": [],\n  \"properties\": {\"order\": \"12\", \"gauge\": \"paper\", "
+            "\"note\": \"a \\\"b\\\"\\n\u00e9\"},\n  \"series\": {}\n}\n");
+  const SeriesDocument back = read_series_json(write_series_json(doc));
+  EXPECT_EQ(back.properties, doc.properties);  // in order, escapes undone
+  EXPECT_TRUE(read_series_json(write_series_json(SeriesDocument{SymbolSet::make({}, {}), {}})).properties.empty());
+  EXPECT_THROW(write_series_json(SeriesDocument{SymbolSet::make({}, {}), {}, {{"a", "1"}, {"a", "2"}}}),
+               std::invalid_argument);
+  EXPECT_THROW(write_series_json(SeriesDocument{SymbolSet::make({}, {}), {}, {{"a", "bad\xff"}}}), std::invalid_argument);
+  EXPECT_THROW(write_series_json(SeriesDocument{SymbolSet::make({}, {}), {}, {{"bad\xff", "1"}}}), std::invalid_argument);
+}
+
 TEST(JsonWrite, RejectsDocumentsItCouldNotReadBack) {
   auto s = SymbolSet::make({"x"}, {"t"});
   auto other = SymbolSet::make({"y"}, {"t"});
@@ -218,8 +233,18 @@ TEST(JsonRoundTrip, RandomAttitudeSeries) {
 
 TEST(JsonRoundTrip, FullSizeSymbolSetWithExtremeDigits) {
   std::vector<std::string> symbols, angles;
-  for (std::size_t i = 0; i < kMaxSymbols; ++i) symbols.push_back("x" + std::to_string(i) + (i % 3 ? "" : "\xE2\x82\x80\""));
-  for (std::size_t j = 0; j < kMaxAngles; ++j) angles.push_back("q\\" + std::to_string(j));
+  // Names appended piecewise: GCC 12 misreports -Wrestrict on a + chain of strings.
+  for (std::size_t i = 0; i < kMaxSymbols; ++i) {
+    std::string name = "x";
+    name += std::to_string(i);
+    if (i % 3 == 0) name += "\xE2\x82\x80\"";
+    symbols.push_back(std::move(name));
+  }
+  for (std::size_t j = 0; j < kMaxAngles; ++j) {
+    std::string name = "q\\";
+    name += std::to_string(j);
+    angles.push_back(std::move(name));
+  }
   auto s = SymbolSet::make(symbols, angles, {{"x1", "x2"}, {"x4", "x5"}});
   for (unsigned seed = 0; seed < 40; ++seed) {
     RandomSeries gen(1000 + seed, s);
@@ -451,6 +476,16 @@ std::vector<Malformed> malformed_cases() {
       {"duplicate series name", "{\"format\": \"deprit-series-1\", \"symbols\": [], \"angles\": [], \"series\": {\n"
                                 "  \"H_0\": [],\n  \"H_0\": []}}",
        3, 3, "duplicate series name \"H_0\""},
+      // Properties.
+      {"properties not an object",
+       R"({"format": "deprit-series-1", "symbols": [], "angles": [], "properties": [], "series": {}})", 1, 74,
+       "expected an object of named strings for \"properties\", got an array"},
+      {"property not a string",
+       R"({"format": "deprit-series-1", "symbols": [], "angles": [], "properties": {"order": 4}, "series": {}})", 1, 84,
+       "expected a string for property \"order\", got 4"},
+      {"duplicate property",
+       R"({"format": "deprit-series-1", "symbols": [], "angles": [], "properties": {"a": "1", "a": "2"}, "series": {}})",
+       1, 85, "duplicate property \"a\""},
   };
 }
 

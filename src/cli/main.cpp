@@ -307,7 +307,8 @@ void generate(const GenerateOptions& o, bool quiet) {
       attitude::build_theory(o.order, parse_gauge(o.gauge), progress_printer(quiet), !o.no_transforms);
   std::filesystem::create_directories(o.out);
   const std::string path = (std::filesystem::path(o.out) / "theory.json").string();
-  write_series_file(path, SeriesDocument{theory.symbols, attitude::named_series(theory)});
+  write_series_file(path, SeriesDocument{theory.symbols, attitude::named_series(theory),
+                                         {{"order", std::to_string(o.order)}, {"gauge", to_string(theory.gauge)}}});
   if (!quiet) std::cerr << "deprit: wrote " << path << "\n";
   if (o.no_cpp) return;
   // The C++ module: the secular frequencies, every transformation equation and the

@@ -465,6 +465,7 @@ class DocumentReader {
     const std::vector<NameAt> angles = read_names(angles_at, "angle");
     SeriesDocument doc;
     doc.symbols = make_symbol_set(symbols, symbols_at, angles, angles_at, optional("circle_pairs"));
+    if (const auto at = optional("properties")) read_properties(*at, doc);
     read_series_map(require("series"), doc);
     return doc;
   }
@@ -554,6 +555,20 @@ class DocumentReader {
     } catch (const std::logic_error& e) {
       // The kernel owns the limits on the counts; we only choose where to point.
       fail(angles.size() > kMaxAngles ? angles_at : symbols_at, e.what());
+    }
+  }
+
+  void read_properties(std::size_t at, SeriesDocument& doc) {
+    if (peek_at(at) != '{') fail(at, "expected an object of named strings for \"properties\", got " + lex_.describe_value(at));
+    lex_.seek(at + 1);
+    std::set<std::string> names;
+    bool first = true;
+    std::size_t key_at = 0;
+    while (lex_.next_member(first, key_at)) {
+      std::string name = lex_.key();
+      if (!names.insert(name).second) fail(key_at, "duplicate property " + quoted_short(name));
+      std::string value = read_string_at(lex_.pos(), "a string for property " + quoted_short(name));
+      doc.properties.emplace_back(std::move(name), std::move(value));
     }
   }
 
@@ -753,6 +768,14 @@ std::string write_series_json(const SeriesDocument& doc) {
   const SymbolSet& syms = *doc.symbols;
   for (const auto& s : syms.symbols()) require_utf8(s, "a symbol");
   for (const auto& a : syms.angles()) require_utf8(a, "an angle");
+  std::set<std::string_view> properties;
+  for (const auto& [name, value] : doc.properties) {
+    require_utf8(name, "a property");
+    if (!is_valid_utf8(value))
+      throw std::invalid_argument("write_series_json: the value of property " + quoted_short(name) + " is not valid UTF-8");
+    if (!properties.insert(name).second)
+      throw std::invalid_argument("write_series_json: duplicate property " + quoted_short(name));
+  }
   std::set<std::string_view> names;
   std::size_t total_terms = 0;
   for (const auto& [name, s] : doc.series) {
@@ -778,7 +801,18 @@ std::string write_series_json(const SeriesDocument& doc) {
     if (i) out += ", ";
     append_names(out, {syms.symbols()[p.cos_index], syms.symbols()[p.sin_index]});
   }
-  out += "],\n  \"series\": {";
+  out += "]";
+  if (!doc.properties.empty()) {
+    out += ",\n  \"properties\": {";
+    for (std::size_t i = 0; i < doc.properties.size(); ++i) {
+      if (i) out += ", ";
+      append_quoted(out, doc.properties[i].first);
+      out += ": ";
+      append_quoted(out, doc.properties[i].second);
+    }
+    out += "}";
+  }
+  out += ",\n  \"series\": {";
   for (std::size_t k = 0; k < doc.series.size(); ++k) {
     const auto& [name, s] = doc.series[k];
     out += k ? ",\n    " : "\n    ";

@@ -66,6 +66,10 @@ namespace deprit {
 struct SeriesDocument {
   SymbolSetPtr symbols;
   std::vector<std::pair<std::string, Series>> series;
+  // Facts about how the series were made, as (name, text) — for a theory, its "order" and
+  // "gauge". Written as the top-level object "properties" of strings, in this order, and
+  // only when not empty; read back in the file's order.
+  std::vector<std::pair<std::string, std::string>> properties = {};
 
   // The series of that name, or nullptr.
   const Series* find(std::string_view name) const;

@@ -558,34 +558,36 @@ class DocumentReader {
     }
   }
 
-  void read_properties(std::size_t at, SeriesDocument& doc) {
-    if (peek_at(at) != '{') fail(at, "expected an object of named strings for \"properties\", got " + lex_.describe_value(at));
+  // Calls read(name, value offset) for each member of the object at `at`, in order; the
+  // read must leave the lexer just past the value. ParseError if `at` is not an object
+  // (`expected` describes it) or a name repeats (`duplicate` names what repeated).
+  template <class Read>
+  void for_each_member(std::size_t at, const std::string& expected, const char* duplicate, Read&& read) {
+    if (peek_at(at) != '{') fail(at, "expected " + expected + ", got " + lex_.describe_value(at));
     lex_.seek(at + 1);
     std::set<std::string> names;
     bool first = true;
     std::size_t key_at = 0;
     while (lex_.next_member(first, key_at)) {
       std::string name = lex_.key();
-      if (!names.insert(name).second) fail(key_at, "duplicate property " + quoted_short(name));
-      std::string value = read_string_at(lex_.pos(), "a string for property " + quoted_short(name));
-      doc.properties.emplace_back(std::move(name), std::move(value));
+      if (!names.insert(name).second) fail(key_at, std::string(duplicate) + " " + quoted_short(name));
+      read(std::move(name), lex_.pos());
     }
   }
 
+  void read_properties(std::size_t at, SeriesDocument& doc) {
+    for_each_member(at, "an object of named strings for \"properties\"", "duplicate property",
+                    [&](std::string name, std::size_t value_at) {
+                      std::string value = read_string_at(value_at, "a string for property " + quoted_short(name));
+                      doc.properties.emplace_back(std::move(name), std::move(value));
+                    });
+  }
+
   void read_series_map(std::size_t at, SeriesDocument& doc) {
-    if (peek_at(at) != '{') fail(at, "expected an object of named series, got " + lex_.describe_value(at));
-    lex_.seek(at + 1);
-    std::set<std::string> names;
-    bool first = true;
-    std::size_t key_at = 0;
-    while (lex_.next_member(first, key_at)) {
-      std::string name = lex_.key();
-      if (!names.insert(name).second) fail(key_at, "duplicate series name " + quoted_short(name));
-      const std::size_t value_at = lex_.pos();
+    for_each_member(at, "an object of named series", "duplicate series name", [&](std::string name, std::size_t value_at) {
       Series s = read_series(value_at, name, doc.symbols);
       doc.series.emplace_back(std::move(name), std::move(s));
-      // read_series leaves the lexer just past the value.
-    }
+    });
   }
 
   Series read_series(std::size_t at, const std::string& name, const SymbolSetPtr& symbols) {

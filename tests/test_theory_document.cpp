@@ -52,6 +52,16 @@ TEST(TheoryDocument, TheOrderFourDocument) {
     EXPECT_NE(full.find(deprit::attitude::latex_left_side(name) + " &="), std::string::npos) << name;
   EXPECT_LT(full.find("K_{0,4} &="), full.find("K_{4} &="));
   EXPECT_EQ(full.substr(full.size() - 15), "\\end{document}\n");
+  // The gauge recorded in theory.json is named; a document without it names none.
+  EXPECT_NE(full.find("Gauge \\texttt{zero-mean}"), std::string::npos);
+  deprit::SeriesDocument paper = doc;
+  for (auto& [key, value] : paper.properties)
+    if (key == "gauge") value = "paper";
+  EXPECT_NE(deprit::attitude::theory_latex_document(paper).find("Gauge \\texttt{paper}: the first transformation's"),
+            std::string::npos);
+  deprit::SeriesDocument bare = doc;
+  bare.properties.clear();
+  EXPECT_EQ(deprit::attitude::theory_latex_document(bare).find("Gauge"), std::string::npos);
   deprit::attitude::DocumentOptions brief;
   brief.brief = true;
   const std::string short_doc = deprit::attitude::theory_latex_document(doc, brief);

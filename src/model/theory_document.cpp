@@ -91,7 +91,18 @@ std::string theory_latex_document(const SeriesDocument& doc, const DocumentOptio
          ". The Hamiltonian is $\\mathcal{K} = \\sum_m K_m/m!$, so each term carries the factor $m!$ of its order. "
          "Primes mark the variables after the first transformation (averaging of $\\mu$), double primes those after "
          "the second (elimination of $\\ell'$); $M$ and $J$ change only in the first and $N$ in neither. "
-         "$\\kappa$, $n$, $a_1$, $a_3$ are the parameters of Section~2.\n\n";
+         "$\\kappa$, $n$, $a_1$, $a_3$ are the parameters of Section~2.";
+  // The gauge changes K_{0,m>=4} and the first transformation's equations (docs/errata.md),
+  // so a document says which one it shows when its theory.json records it.
+  for (const auto& [key, value] : doc.properties)
+    if (key == "gauge") {
+      if (value == "paper")
+        out += " Gauge \\texttt{paper}: the first transformation's generator is the one the printed (3.5) implies, "
+               "zero mean except for the $\\mu$-free part of $W_3$; the second has zero mean.";
+      else if (value == "zero-mean")
+        out += " Gauge \\texttt{zero-mean}: both generators have zero mean over the eliminated angle.";
+    }
+  out += "\n\n";
   auto section = [&](const std::string& heading, const std::string& text) {
     out += "\\section*{" + heading + "}\n" + text + (text.empty() ? "" : "\n\n");
   };

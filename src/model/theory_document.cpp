@@ -4,6 +4,7 @@
 
 #include "deprit/io/latex.hpp"
 #include "deprit/model/attitude.hpp"
+#include "deprit/model/gauge.hpp"
 
 namespace deprit::attitude {
 
@@ -94,13 +95,15 @@ std::string theory_latex_document(const SeriesDocument& doc, const DocumentOptio
          "$\\kappa$, $n$, $a_1$, $a_3$ are the parameters of Section~2.";
   // The gauge changes K_{0,m>=4} and the first transformation's equations (docs/errata.md),
   // so a document says which one it shows when its theory.json records it.
+  // (The names are the model's, through to_string: the ones deprit generate records.)
   for (const auto& [key, value] : doc.properties)
     if (key == "gauge") {
-      if (value == "paper")
-        out += " Gauge \\texttt{paper}: the first transformation's generator is the one the printed (3.5) implies, "
-               "zero mean except for the $\\mu$-free part of $W_3$; the second has zero mean.";
-      else if (value == "zero-mean")
-        out += " Gauge \\texttt{zero-mean}: both generators have zero mean over the eliminated angle.";
+      if (value == to_string(Gauge::paper))
+        out += " Gauge \\texttt{" + value +
+               "}: the first transformation's generator is the one the printed (3.5) implies, zero mean except "
+               "for the $\\mu$-free part of $W_3$; the second has zero mean.";
+      else if (value == to_string(Gauge::zero_mean))
+        out += " Gauge \\texttt{" + value + "}: both generators have zero mean over the eliminated angle.";
     }
   out += "\n\n";
   auto section = [&](const std::string& heading, const std::string& text) {

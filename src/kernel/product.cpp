@@ -159,6 +159,9 @@ struct Int64Tier {
         (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
       throw Overflow{};
   }
+  static void add(Acc& acc, const Acc& x, int sign) {
+    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
+  }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
 };
 
@@ -172,6 +175,9 @@ struct Int128Tier {
         (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
       throw Overflow{};
   }
+  static void add(Acc& acc, const Acc& x, int sign) {
+    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
+  }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
 };
 
@@ -184,6 +190,12 @@ struct BigTier {
       mpz_addmul(acc.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
     else
       mpz_submul(acc.get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
+  }
+  static void add(Acc& acc, const Acc& x, int sign) {
+    if (sign > 0)
+      acc += x;
+    else
+      acc -= x;
   }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(v, d)); }
 };
@@ -266,6 +278,7 @@ struct Int256Tier {
     const bool negative_product = (x.negative() != (y < 0)) != (sign < 0);
     add_to(acc, negative_product ? negate(p) : p);
   }
+  static void add(Acc& acc, const Acc& x, int sign) { add_to(acc, sign > 0 ? x : negate(x)); }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(to_mpz(v), to_mpz(d))); }
 };
 
@@ -278,6 +291,7 @@ struct CheckedMac {
   static const A& prepare_a(const A& a) { return a; }
   static const B& prepare_b(const B& b) { return b; }
   static void mac(A& acc, const A& a, const B& b, int sign) { Tier::addmul(acc, a, b, sign); }
+  static void add(A& acc, const A& x, int sign) { Tier::add(acc, x, sign); }
 };
 
 int bit_length(uint128 x) {
@@ -328,7 +342,13 @@ struct UncheckedWideMac {
       }
       if (XL + j < 4) p[XL + j] = carry;
     }
-    if ((a.negative != b.negative) != (sign < 0)) {
+    add_limbs(acc, p, (a.negative != b.negative) != (sign < 0));
+  }
+  static void add(Wide& acc, const Wide& x, int sign) { add_limbs(acc, x.w.data(), sign < 0); }
+
+ private:
+  static void add_limbs(Wide& acc, const std::uint64_t* p, bool subtract) {
+    if (subtract) {
       unsigned char borrow = 0;
       for (std::size_t i = 0; i < 4; ++i) {
         const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - borrow;
@@ -476,6 +496,7 @@ struct Groups {
   std::vector<std::uint32_t> begin;  // group g is entries [begin[g], begin[g + 1])
   std::vector<std::uint32_t> term;   // per entry: the term's index in the series
   std::vector<int> exponent;         // per entry: inner exponent − min_exponent
+  std::vector<int> lo, hi;           // per group: the extremes of its entries' `exponent`
   int min_exponent = 0, max_exponent = 0;
   std::size_t groups() const { return outer.size(); }
   std::size_t size(std::size_t g) const { return begin[g + 1] - begin[g]; }
@@ -518,6 +539,13 @@ Groups group_terms(const Series& s, const InnerSymbol& x) {
     g.term[slot] = static_cast<std::uint32_t>(i);
     g.exponent[slot] = exponent[i] - g.min_exponent;
   }
+  g.lo.assign(g.outer.size(), INT32_MAX);
+  g.hi.assign(g.outer.size(), INT32_MIN);
+  for (std::size_t k = 0; k < g.outer.size(); ++k)
+    for (std::uint32_t e = g.begin[k]; e < g.begin[k + 1]; ++e) {
+      g.lo[k] = std::min(g.lo[k], g.exponent[e]);
+      g.hi[k] = std::max(g.hi[k], g.exponent[e]);
+    }
   return g;
 }
 
@@ -653,6 +681,7 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
           Rows<Acc>& out = rows[t];
           std::vector<typename Mac::B> nb;
           std::vector<typename Mac::A> ca;
+          std::vector<Acc> product;  // of one pair of groups, before it goes to its two rows
           std::size_t current = SIZE_MAX;
           for (std::size_t u = first; u < last; ++u) {
             const auto& prod = products[units[u].product];
@@ -668,15 +697,23 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
             ca.clear();
             for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i)
               ca.push_back(Mac::prepare_a(Tier::mul(prod.na[A.term[i]], prod.scale)));
-            for (std::size_t h = 0; h < B.groups(); ++h)
+            // The product of two groups is a polynomial in the inner symbol that goes, with a
+            // sign, to the rows of both arguments of the product formulas (sum and
+            // difference): it is multiplied once and added twice.
+            for (std::size_t h = 0; h < B.groups(); ++h) {
+              const int a_lo = A.lo[g], b_lo = B.lo[h];
+              const std::size_t w = static_cast<std::size_t>(A.hi[g] - a_lo + B.hi[h] - b_lo) + 1;
+              product.assign(w, Acc{});
+              for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
+                Acc* r = product.data() + (A.exponent[i] - a_lo);
+                const auto& x = ca[i - A.begin[g]];
+                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j], +1);
+              }
               pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
-                Acc* row = out.row(k);
-                for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
-                  Acc* r = row + base + static_cast<std::size_t>(A.exponent[i]);
-                  const auto& x = ca[i - A.begin[g]];
-                  for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j]], x, nb[j], sign);
-                }
+                Acc* row = out.row(k) + base + static_cast<std::size_t>(a_lo + b_lo);
+                for (std::size_t e = 0; e < w; ++e) Mac::add(row[e], product[e], sign);
               });
+            }
           }
         });
   };

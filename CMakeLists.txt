@@ -39,6 +39,7 @@ add_library(deprit
   src/kernel/evaluate.cpp
   src/engine/homological.cpp
   src/engine/triangle.cpp
+  src/engine/triangle_table.cpp
   src/engine/averaging.cpp
   src/engine/transformation.cpp
   src/emit/cpp.cpp

@@ -5,6 +5,7 @@
 #include "deprit/engine/triangle.hpp"
 #include "deprit/kernel/evaluate.hpp"
 #include "random_series.hpp"
+#include "textbook_triangle.hpp"
 
 namespace {
 using namespace deprit;
@@ -58,6 +59,33 @@ TEST(Transformation, InverseUndoesDirectToTheTruncationOrder) {
   EXPECT_TRUE(back[0] == Series::symbol(sp.s, "M"));
   EXPECT_TRUE(back[1].is_zero());
   EXPECT_TRUE(back[2].is_zero());
+}
+
+TEST(Transformation, DirectAndInverseAgreeWithTheTextbookTriangleAtOrderEight) {
+  // The engine computes the upper diagonals only in combinations; the textbook triangle
+  // computes every entry, with {q, W} = ∂W/∂p and {p, W} = −∂W/∂q for a coordinate.
+  const deprit::testing::SmallPhaseSpace small;
+  std::mt19937 rng(17);
+  std::vector<Series> W;
+  for (int m = 1; m <= 8; ++m) W.push_back(small.random(rng, 2));
+  const int N = 8;
+  const std::size_t p = small.s->symbol_index("p");
+  const auto angle = deprit::testing::textbook_triangle({Series(small.s)}, W, small.space, N,
+                                                        [&](const Series& w) { return partial_momentum(w, p, small.space); });
+  const auto momentum = deprit::testing::textbook_triangle({Series::symbol(small.s, "p")}, W, small.space, N);
+  const auto direct_q = direct_transformation({Coordinate::angle, 0}, W, small.space, N);
+  const auto direct_p = direct_transformation({Coordinate::momentum, 0}, W, small.space, N);
+  const auto inverse_q = inverse_transformation({Coordinate::angle, 0}, W, small.space, N);
+  for (int n = 1; n <= N; ++n) {
+    EXPECT_TRUE(direct_q[static_cast<std::size_t>(n - 1)] == angle[static_cast<std::size_t>(n)]) << "q, order " << n;
+    EXPECT_TRUE(direct_p[static_cast<std::size_t>(n - 1)] == momentum[static_cast<std::size_t>(n)]) << "p, order " << n;
+  }
+  // The inverse G = q + Σ εⁿ/n! G_n is carried by the textbook triangle into q itself.
+  std::vector<Series> G = {Series(small.s)};
+  G.insert(G.end(), inverse_q.begin(), inverse_q.end());
+  const auto back = deprit::testing::textbook_triangle(G, W, small.space, N,
+                                                       [&](const Series& w) { return partial_momentum(w, p, small.space); });
+  for (int n = 1; n <= N; ++n) EXPECT_TRUE(back[static_cast<std::size_t>(n)].is_zero()) << "inverse, order " << n;
 }
 
 TEST(Transformation, RejectsBadArguments) {

@@ -4,6 +4,7 @@
 
 #include "deprit/engine/triangle.hpp"
 #include "random_series.hpp"
+#include "textbook_triangle.hpp"
 
 namespace {
 using namespace deprit;
@@ -63,6 +64,43 @@ TEST(DepritNormalForm, RejectsASolverInconsistentWithH0) {
   HomologicalSolver wrong(s->angle_index("ell"), -(Series::symbol(s, "a1") * Series::symbol(s, "M")));
   EXPECT_THROW(deprit_normal_form({h.begin(), h.end()}, space, wrong, 2), std::logic_error);
   EXPECT_THROW(deprit_normal_form({h.begin(), h.end()}, space, wrong, -1), std::invalid_argument);
+}
+
+// --- The upper diagonals in combinations (docs/engine.md) ----------------------------------
+// The engine computes the top diagonals of the triangle only in the linear combinations
+// that the later diagonals and the outputs need; the textbook triangle computes every
+// entry. At order 8 diagonals 3–8 are combinations whether W_1 vanishes or not.
+
+TEST(LieTransform, AgreesWithTheTextbookTriangleAtOrderEight) {
+  const deprit::testing::SmallPhaseSpace small;
+  std::mt19937 rng(2026);
+  for (bool w1_zero : {true, false}) {
+    const std::vector<Series> f = {small.random(rng, 3), small.random(rng, 2), small.random(rng, 2)};
+    std::vector<Series> W;
+    for (int m = 1; m <= 8; ++m) W.push_back(m == 1 && w1_zero ? Series(small.s) : small.random(rng, 2));
+    const int N = 8;
+    const auto engine = lie_transform(f, W, small.space, N);
+    const auto textbook = deprit::testing::textbook_triangle(f, W, small.space, N);
+    ASSERT_EQ(engine.size(), textbook.size());
+    for (int n = 0; n <= N; ++n)
+      EXPECT_TRUE(engine[static_cast<std::size_t>(n)] == textbook[static_cast<std::size_t>(n)])
+          << "order " << n << (w1_zero ? ", W_1 = 0" : ", W_1 != 0");
+  }
+}
+
+TEST(DepritNormalForm, AgreesWithTheTextbookTriangleAtOrderEight) {
+  // The μ averaging of (3.1): the new Hamiltonian is the textbook triangle of the old one
+  // with the generator the normal form found.
+  const auto s = attitude::symbol_set();
+  const PhaseSpace space = attitude::phase_space(s);
+  const auto h = attitude::ordered_hamiltonian(s);
+  const std::vector<Series> H(h.begin(), h.end());
+  HomologicalSolver solver(s->angle_index("mu"), -(Series::symbol(s, "a1") * Series::symbol(s, "M")));
+  const int N = 8;
+  const NormalForm nf = deprit_normal_form(H, space, solver, N);
+  const auto textbook = deprit::testing::textbook_triangle(H, nf.W, space, N);
+  for (int m = 0; m <= N; ++m)
+    EXPECT_TRUE(nf.K[static_cast<std::size_t>(m)] == textbook[static_cast<std::size_t>(m)]) << "order " << m;
 }
 
 // --- Other conventions for the generator, with zero-mean generators (issue 3) --------------

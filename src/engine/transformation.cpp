@@ -39,7 +39,7 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
 std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
                                           const PhaseSpace& space, int order) {
   check_order(order);
-  Triangle T(space, W, coordinate_bracket(xi, space));
+  Triangle T(space, W, order, coordinate_bracket(xi, space));
   T.extend(Series(space.symbols()));  // ξ itself, never used as a series
   std::vector<Series> out;
   for (int n = 1; n <= order; ++n) {
@@ -54,7 +54,7 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
   check_order(order);
   // G = ξ + Σ εⁿ/n! G_n in the old variables must transform into ξ′ exactly: each unknown
   // input G_n = T[0][n] is chosen to make T[n][0] vanish; it enters the diagonal at row 0.
-  Triangle T(space, W, coordinate_bracket(xi, space));
+  Triangle T(space, W, order, coordinate_bracket(xi, space));
   T.extend(Series(space.symbols()));
   std::vector<Series> out;
   for (int n = 1; n <= order; ++n) {

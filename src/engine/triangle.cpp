@@ -20,7 +20,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
     return static_cast<std::size_t>(m) < H.size() ? H[static_cast<std::size_t>(m)] : Series(space.symbols());
   };
   NormalForm nf;
-  Triangle T(space, nf.W, {}, hardware_threads());
+  Triangle T(space, nf.W, order, {}, hardware_threads());
   T.extend(H_at(0));
   nf.K.push_back(H_at(0));
   for (int n = 1; n <= order; ++n) {
@@ -46,7 +46,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
 std::vector<Series> lie_transform(const std::vector<Series>& f, const std::vector<Series>& W, const PhaseSpace& space,
                                   int order) {
   check_order(order);
-  Triangle T(space, W);
+  Triangle T(space, W, order);
   std::vector<Series> out;
   for (int n = 0; n <= order; ++n) {
     T.extend(static_cast<std::size_t>(n) < f.size() ? f[static_cast<std::size_t>(n)] : Series(space.symbols()));

@@ -47,6 +47,8 @@ HomologicalSolution HomologicalSolver::solve(const Series& known, int m) const {
   return {std::move(K), std::move(W)};
 }
 
-Series HomologicalSolver::apply(const Series& f) const { return omega_ * partial_angle(f, angle_); }
+Series HomologicalSolver::apply(const Series& f) const {
+  return multiply_by_monomial(partial_angle(f, angle_), omega_exponents_) * omega_.terms()[0].coef;
+}
 
 }  // namespace deprit

@@ -1,5 +1,6 @@
 #include "deprit/engine/triangle.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -19,6 +20,29 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
   auto H_at = [&](int m) {
     return static_cast<std::size_t>(m) < H.size() ? H[static_cast<std::size_t>(m)] : Series(space.symbols());
   };
+  // {H_0, W} = L₀W is checked at every order. When H_0 is free of the angles,
+  // {H_0, W} = −Σ_k ∂H_0/∂p_k ∂W/∂q_k, so it suffices that −∂H_0/∂p_θ = ω (checked once) and
+  // that W is free of every other angle whose momentum H_0 depends on; otherwise (or if
+  // that fails) the full bracket is compared.
+  const Series& H0 = H_at(0);
+  bool angle_free = true;
+  for (const auto& pair : space.pairs()) angle_free = angle_free && partial_angle(H0, pair.angle).is_zero();
+  std::vector<std::size_t> coupled;  // angles of the other pairs with ∂H_0/∂p ≠ 0
+  bool drives = false;
+  for (const auto& pair : space.pairs()) {
+    const Series dp = partial_momentum(H0, pair.momentum, space);
+    if (pair.angle == solver.angle())
+      drives = dp == -solver.omega();
+    else if (!dp.is_zero())
+      coupled.push_back(pair.angle);
+  }
+  const bool quick_check = angle_free && drives;
+  auto consistent = [&](const Series& W, const Series& L0W) {
+    if (quick_check && std::all_of(coupled.begin(), coupled.end(),
+                                   [&](std::size_t q) { return partial_angle(W, q).is_zero(); }))
+      return true;
+    return poisson_bracket(H0, W, space) == L0W;
+  };
   NormalForm nf;
   Triangle T(space, nf.W, order, {}, hardware_threads());
   T.extend(H_at(0));
@@ -28,7 +52,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
     T.extend(H_at(n));  // with W_n = 0 for now: the last entry is H̃_n
     HomologicalSolution sol = solver.solve(T.last(), n);
     const Series L0W = solver.apply(sol.W);
-    if (!(poisson_bracket(H_at(0), sol.W, space) == L0W))
+    if (!consistent(sol.W, L0W))
       throw std::logic_error("the homological operator does not match {H_0, .}: the averaging plan is inconsistent with H_0");
     T.correct(L0W, 1);  // {H_0, W_n} enters the diagonal at row 1
     if (!(T.last() == sol.K))

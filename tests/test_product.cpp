@@ -299,6 +299,12 @@ TEST_F(ProductTest, MediumCoefficientsAgreeWithScaledProducts) {
     ASSERT_EQ((k40 * f) * (k40 * g), (k40 * k40) * fg) << "seed " << seed;
     ASSERT_EQ((k62 * f) * g, k62 * fg) << "seed " << seed;
     ASSERT_EQ((k62 * f) * (k40 * g), (k62 * k40) * fg) << "seed " << seed;
+    // Numerators beyond 64 bits (2^80/3 and 2^100/7 over small denominators) whose pair
+    // products still fit in 126 bits: accumulated in 128 bits.
+    const Rational k80(mpq_class((mpz_class(1) << 80) + 1, 3)), k100(mpq_class((mpz_class(1) << 100) - 1, 7));
+    ASSERT_EQ((k80 * f) * g, k80 * fg) << "seed " << seed;
+    ASSERT_EQ((k80 * f) * (k40 * g), (k80 * k40) * fg) << "seed " << seed;
+    ASSERT_EQ(f * (k100 * g), k100 * fg) << "seed " << seed;
   }
 }
 
@@ -435,11 +441,16 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     EXPECT_EQ((K * f) * (K * g), (K * K) * split);
     const std::vector<ProductTerm> fused = {{&f, &g, Rational(3, 2)}, {&g, &f, Rational(-1, 5)}, {&f, &f, K}};
     EXPECT_EQ(sum_of_products(fused), Rational(13, 10) * split + K * (f * f));
-    // 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of a about 2^100, times the
-    // factor's 1 to 2^100; of b 1 to 2^60), and one whose bound exceeds 2^255 (checked
-    // accumulation, overflowing to GMP).
+    // 128-bit accumulation of numerators beyond 64 bits (a about 2^80 or 2^96, b small or
+    // 2^20): unchecked where the bound allows, checked where it does not (and then, if a sum
+    // overflows, on to 256 bits). 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of
+    // a about 2^100, times the factor's 1 to 2^100; of b 1 to 2^60), and one whose bound
+    // exceeds 2^255 (checked accumulation, overflowing to GMP).
     auto big = [](int bits, int offset, int den) { return Rational(mpq_class((mpz_class(1) << bits) + offset, den)); };
-    for (const auto& [sa, sb, factor] : {std::tuple{big(100, 3, 5), big(30, 1, 1), Rational(1)},
+    for (const auto& [sa, sb, factor] : {std::tuple{big(80, 3, 5), Rational(1), Rational(1)},
+                                         std::tuple{big(80, 3, 5), big(20, 1, 1), Rational(-7, 3)},
+                                         std::tuple{big(96, 3, 5), Rational(1), Rational(1)},
+                                         std::tuple{big(100, 3, 5), big(30, 1, 1), Rational(1)},
                                          std::tuple{big(100, 3, 5), big(30, 1, 1), big(40, 7, 3)},
                                          std::tuple{big(100, 3, 5), big(60, -1, 1), big(40, 7, 3)},
                                          std::tuple{big(100, 3, 5), Rational(1), big(100, 1, 1)},

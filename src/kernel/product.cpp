@@ -181,6 +181,30 @@ struct Int128Tier {
   static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
 };
 
+// 128-bit accumulation of numerators wider than 64 bits, for sums whose every pair product
+// fits in 126 bits: the numerators of the order-10 to 14 series are 65–100 bits, their products
+// with the small coefficients of the other operand 80–95 bits, which 256-bit limbs would
+// carry at twice the cost.
+struct Int128WideTier {
+  using Num = int128;
+  using Acc = int128;
+  static Acc mul(Num x, Num y) {
+    Acc r;
+    if (__builtin_mul_overflow(x, y, &r)) throw Overflow{};
+    return r;
+  }
+  static void addmul(Acc& acc, const Acc& x, Num y, int sign) {
+    Acc p;
+    if (__builtin_mul_overflow(x, y, &p) ||
+        (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
+      throw Overflow{};
+  }
+  static void add(Acc& acc, const Acc& x, int sign) {
+    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
+  }
+  static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
+};
+
 struct BigTier {
   using Num = mpz_class;
   using Acc = mpz_class;
@@ -364,6 +388,16 @@ struct UncheckedWideMac {
       }
     }
   }
+};
+
+// 128-bit accumulation for sums known not to overflow (see accumulate_grouped).
+struct UncheckedInt128Mac {
+  using A = int128;
+  using B = int128;
+  static const A& prepare_a(const A& a) { return a; }
+  static const B& prepare_b(const B& b) { return b; }
+  static void mac(int128& acc, const A& a, const B& b, int sign) { add(acc, a * b, sign); }
+  static void add(int128& acc, const int128& x, int sign) { acc = sign > 0 ? acc + x : acc - x; }
 };
 
 // One product factor·a·b of a fused sum with integer numerators over a common
@@ -737,6 +771,16 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
     } else {
       run(CheckedMac<Tier>{});
     }
+  } else if constexpr (std::is_same_v<Tier, Int128WideTier>) {
+    int bits_a = 0, bits_b = 0;
+    for (const auto& p : products) {
+      bits_a = std::max(bits_a, max_bits(p.na) + bit_length(magnitude(p.scale)));
+      bits_b = std::max(bits_b, max_bits(p.nb));
+    }
+    if (bits_a + bits_b + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
+      run(UncheckedInt128Mac{});
+    else
+      run(CheckedMac<Tier>{});
   } else {
     run(CheckedMac<Tier>{});
   }
@@ -1018,6 +1062,24 @@ bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerPro
   return true;
 }
 
+// The 256-bit tier's input accumulated in 128 bits when every pair product fits in 126 bits
+// (a sum that overflows all the same goes on to 256 bits); nothing otherwise.
+std::optional<std::vector<Term>> accumulate_in_128_bits(const std::vector<IntegerProduct<Int256Tier>>& wide,
+                                                        const Wide& D, const std::vector<CirclePair>& circles,
+                                                        const std::optional<InnerSymbol>& inner) {
+  if ((D.w[2] | D.w[3]) != 0 || (D.w[1] >> 63) != 0) return std::nullopt;
+  const auto d = static_cast<int128>((static_cast<uint128>(D.w[1]) << 64) | D.w[0]);
+  for (const auto& p : wide)
+    if (max_bits(p.na) + bit_length(magnitude(p.scale)) + max_bits(p.nb) > 126) return std::nullopt;
+  std::vector<IntegerProduct<Int128WideTier>> narrow;
+  for (const auto& p : wide) narrow.push_back({p.a, p.b, p.na, p.nb, p.scale});
+  try {
+    return accumulate<Int128WideTier>(narrow, d, circles, inner);
+  } catch (const Overflow&) {
+    return std::nullopt;
+  }
+}
+
 std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {
   const auto& circles = symbols.circle_pairs();
   std::size_t pairs = 0;
@@ -1041,17 +1103,23 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet&
     std::vector<IntegerProduct<Int256Tier>> wide;
     Wide wide_D;
     const bool direct = direct_wide_form(terms, wide, wide_D);
-    if (direct) try {
+    if (direct) {
+      if (auto r = accumulate_in_128_bits(wide, wide_D, circles, inner)) return std::move(*r);
+      try {
         return accumulate<Int256Tier>(wide, wide_D, circles, inner);
       } catch (const Overflow&) {
       }
+    }
     mpz_class D;
     const auto big = big_form(terms, D);
     wide.clear();
-    if (!direct && wide_form(big, D, wide, wide_D)) try {
+    if (!direct && wide_form(big, D, wide, wide_D)) {
+      if (auto r = accumulate_in_128_bits(wide, wide_D, circles, inner)) return std::move(*r);
+      try {
         return accumulate<Int256Tier>(wide, wide_D, circles, inner);
       } catch (const Overflow&) {
       }
+    }
     return accumulate<BigTier>(big, D, circles, inner);
   }
 }

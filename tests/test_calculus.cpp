@@ -160,11 +160,14 @@ TEST_F(CalculusTest, LeibnizRuleForMomenta) {
 
 TEST_F(CalculusTest, MomentumDerivativesAreLinearInEveryCoefficientRange) {
   // The chain rule runs in integers over f's common denominator while the numerators, the
-  // multiples and the circle-reduction factors fit, and in rationals otherwise (large or
-  // 128-bit-overflowing coefficients: numerators near 2^62 times the binomials of high sine
-  // powers). ∂(c f)/∂p = c ∂f/∂p across the ranges; the rational path is the reference.
+  // multiples and the circle-reduction factors fit — 64-bit numerators, else 128-bit ones
+  // (c80: numerators of 80 bits and more, held by GMP) — and in rationals otherwise (numerators
+  // beyond 126 bits, or 128-bit-overflowing products: numerators near 2^62 times the
+  // binomials of high sine powers). ∂(c f)/∂p = c ∂f/∂p across the ranges; the rational
+  // path is the reference.
   const Rational c62((std::int64_t(1) << 62) - 1, 3), c40(std::int64_t(1) << 40, 7);
-  const Rational big(mpq_class((mpz_class(1) << 80) + 3, mpz_class(11)));
+  const Rational c80(mpq_class((mpz_class(1) << 80) + 3, mpz_class(11)));
+  const Rational big(mpq_class((mpz_class(1) << 130) + 3, mpz_class(11)));
   for (unsigned seed = 0; seed < 25; ++seed) {
     RandomSeries gen(260 + seed);
     Series f = gen(small_options(8));
@@ -174,6 +177,7 @@ TEST_F(CalculusTest, MomentumDerivativesAreLinearInEveryCoefficientRange) {
       ASSERT_EQ(partial_momentum(f, p, P), reference) << "seed " << seed << " momentum " << p;
       ASSERT_EQ(partial_momentum(c40 * f, p, P), c40 * reference) << "seed " << seed;
       ASSERT_EQ(partial_momentum(c62 * f, p, P), c62 * reference) << "seed " << seed;
+      ASSERT_EQ(partial_momentum(c80 * f, p, P), c80 * reference) << "seed " << seed;
     }
   }
   // A state function e with ∂e/∂p = (2^62 − 1) p: the integer chain rule of

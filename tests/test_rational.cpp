@@ -230,6 +230,26 @@ TEST(Rational, FractionsOfWideIntegersAgainstMpq) {
   }
 }
 
+TEST(Rational, ToWideReadsValuesOfUpTo126Bits) {
+  // Small values, GMP-held ones of up to 126 bits (either sign, numerator or denominator
+  // the wide one), and none beyond.
+  int128 n = 0, d = 0;
+  ASSERT_TRUE(Rational(-7, 3).to_wide(n, d));
+  EXPECT_TRUE(n == -7 && d == 3);
+  for (int bits : {64, 65, 100, 126}) {
+    const mpz_class big = (mpz_class(1) << (bits - 1)) + 12345;  // exactly `bits` bits, odd
+    for (const mpq_class& q : {mpq_class(big, 3), mpq_class(-big, 7), mpq_class(5, big)}) {
+      const Rational r(q);
+      ASSERT_TRUE(r.to_wide(n, d)) << bits;
+      EXPECT_TRUE(Rational::fraction(n, d) == r) << bits;
+      EXPECT_TRUE(d > 0) << bits;
+    }
+  }
+  const mpz_class too_big = (mpz_class(1) << 126) + 1;  // 127 bits
+  EXPECT_FALSE(Rational(mpq_class(too_big, 3)).to_wide(n, d));
+  EXPECT_FALSE(Rational(mpq_class(3, too_big)).to_wide(n, d));
+}
+
 TEST(Rational, SameDenominatorAndCancellingSums) {
   // Values with equal denominators and sums that cancel exactly (fast paths).
   IntegerSource src(77);

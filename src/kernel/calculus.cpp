@@ -145,7 +145,7 @@ class IntegerBuilder {
       accumulate(map_[Key{detail::pack_monomial(d), trig}], c);
     });
   }
-  Series finish(std::int64_t D) {
+  Series finish(int128 D) {
     std::vector<Term> terms;
     terms.reserve(map_.size());
     map_.for_each([&](const Key& k, int128 v) {
@@ -201,11 +201,9 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
     }
   };
   Series result(f.symbols());
-  std::vector<std::int64_t> nums;
-  std::int64_t D;
-  bool done = false;
-  if (std::all_of(monomial.begin(), monomial.end(), [](const MonomialDerivative& m) { return m.coef.is_integer() && m.coef.is_small(); }) &&
-      detail::integer_numerators(f, nums, D)) {
+  // In integers over the common denominator (64-bit numerators, else 128-bit ones), else in
+  // rationals.
+  auto in_integers = [&](const auto& nums, int128 D) {
     try {
       IntegerBuilder b(f.symbols(), 2 * f.size());
       chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {
@@ -215,9 +213,19 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
         b.add(d, k.argument(), k.is_sin(), v);
       });
       result = b.finish(D);
-      done = true;
+      return true;
     } catch (const IntegerOverflow&) {
+      return false;
     }
+  };
+  bool done = false;
+  if (std::all_of(monomial.begin(), monomial.end(), [](const MonomialDerivative& m) { return m.coef.is_integer() && m.coef.is_small(); })) {
+    std::vector<std::int64_t> nums;
+    std::int64_t D;
+    if (detail::integer_numerators(f, nums, D)) done = in_integers(nums, D);
+    std::vector<int128> wide;
+    int128 wide_D;
+    if (!done && detail::integer_numerators_128(f, wide, wide_D)) done = in_integers(wide, wide_D);
   }
   if (!done) {
     detail::SeriesBuilder b(f.symbols(), 2 * f.size());

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "deprit/kernel/key.hpp"
@@ -93,6 +94,37 @@ inline bool integer_numerators(const Series& s, std::vector<std::int64_t>& nums,
     }
     std::int64_t n;
     if (__builtin_mul_overflow(t.coef.small_num(), quotient, &n)) return false;
+    nums.push_back(n);
+  }
+  return true;
+}
+
+// The same in 128 bits, for coefficients (small or not) whose numerators and common
+// denominator D fit in 126 bits: the numerators of the series of orders 9 to 14.
+inline bool integer_numerators_128(const Series& s, std::vector<int128>& nums, int128& D) {
+  constexpr int128 kLimit = int128(1) << 126;
+  auto gcd128 = [](int128 a, int128 b) {  // positive arguments; once per distinct denominator
+    while (b != 0) a = std::exchange(b, a % b);
+    return a;
+  };
+  D = 1;
+  int128 last = 1, n, d;
+  for (const auto& t : s.terms()) {
+    if (!t.coef.to_wide(n, d)) return false;
+    if (d == last || D % d == 0) continue;
+    last = d;
+    if (__builtin_mul_overflow(D / gcd128(D, d), d, &D) || D >= kLimit) return false;
+  }
+  nums.clear();
+  nums.reserve(s.size());
+  int128 den = 1, quotient = D;
+  for (const auto& t : s.terms()) {
+    t.coef.to_wide(n, d);
+    if (d != den) {
+      den = d;
+      quotient = D / den;
+    }
+    if (__builtin_mul_overflow(n, quotient, &n) || n >= kLimit || n <= -kLimit) return false;
     nums.push_back(n);
   }
   return true;

@@ -666,6 +666,23 @@ class Rows {
   std::vector<Acc> cells_;
 };
 
+// The bits of the largest |a_i·scale|, |b_j| and single pair product |a_i·scale·b_j| over
+// the products of a sum: no partial sum of its n pairs exceeds 2^(pair + bits(n)).
+struct OperandBits {
+  int a = 0, b = 0, pair = 0;
+};
+template <class Tier>
+OperandBits operand_bits(const std::vector<IntegerProduct<Tier>>& products) {
+  OperandBits bits;
+  for (const auto& p : products) {
+    const int a = max_bits(p.na) + bit_length(magnitude(p.scale)), b = max_bits(p.nb);
+    bits.a = std::max(bits.a, a);
+    bits.b = std::max(bits.b, b);
+    bits.pair = std::max(bits.pair, a + b);
+  }
+  return bits;
+}
+
 // Calls emit(key, exponents, value) for each non-zero accumulated term (unreduced
 // monomials), so that the caller can reduce the terms without an intermediate map;
 // reserve(n) first, with their number n.
@@ -755,12 +772,8 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
     // The 256-bit accumulations cannot overflow when every |a_i·scale|·|b_j|, times the
     // number of pairs, is below 2^255: then the limbs are multiplied without any check.
     // (In 64 and 128 bits the checked operations cost no more, measured.)
-    int bits_a = 0, bits_b = 0;
-    for (const auto& p : products) {
-      bits_a = std::max(bits_a, max_bits(p.na) + bit_length(magnitude(p.scale)));
-      bits_b = std::max(bits_b, max_bits(p.nb));
-    }
-    if (bits_a + bits_b + bit_length(static_cast<uint128>(pairs)) + 1 <= 255 && bits_b <= 128) {
+    const auto [bits_a, bits_b, bits_pair] = operand_bits(products);
+    if (bits_pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 255 && bits_b <= 128) {
       const bool narrow_b = bits_b <= 64;
       if (bits_a <= 128)
         narrow_b ? run(UncheckedWideMac<2, 1>{}) : run(UncheckedWideMac<2, 2>{});
@@ -772,12 +785,7 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
       run(CheckedMac<Tier>{});
     }
   } else if constexpr (std::is_same_v<Tier, Int128WideTier>) {
-    int bits_a = 0, bits_b = 0;
-    for (const auto& p : products) {
-      bits_a = std::max(bits_a, max_bits(p.na) + bit_length(magnitude(p.scale)));
-      bits_b = std::max(bits_b, max_bits(p.nb));
-    }
-    if (bits_a + bits_b + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
+    if (operand_bits(products).pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
       run(UncheckedInt128Mac{});
     else
       run(CheckedMac<Tier>{});
@@ -985,13 +993,11 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
   return true;
 }
 
-// The 256-bit tier's input straight from the coefficients: in the high orders most are
-// small (64-bit numerator and denominator) although their common denominator makes the
-// numerators exceed 64 bits, so the numerators are formed in 128 bits, without GMP (only
-// the per-product denominators and scales use it). False if a coefficient is not small,
-// or a numerator or scale needs more than 126 bits, or D more than 254.
+// The 256-bit tier's input straight from the coefficients: in the high orders their
+// numerators over a common denominator exceed 64 bits but mostly fit in 126, so they are
+// formed in 128 bits, without GMP (only the per-product denominators and scales use it).
+// False if a numerator or scale needs more than 126 bits, or D more than 254.
 bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerProduct<Int256Tier>>& out, Wide& wide_D) {
-  constexpr int128 kLimit = int128(1) << 126;
   struct Numerators {
     const Series* s;
     std::vector<int128> n;
@@ -1002,28 +1008,7 @@ bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerPro
     for (const auto& c : cache)
       if (c.s == s) return &c;
     Numerators c{s, {}, 1};
-    std::int64_t last = 1;
-    for (const auto& t : s->terms()) {
-      if (!t.coef.is_small()) return nullptr;
-      const std::int64_t d = t.coef.small_den();
-      if (d == last || c.D % d == 0) continue;
-      last = d;
-      const auto g = std::gcd(static_cast<std::int64_t>(c.D % d), d);
-      if (__builtin_mul_overflow(c.D / g, static_cast<int128>(d), &c.D) || c.D >= kLimit) return nullptr;
-    }
-    c.n.reserve(s->size());
-    std::int64_t den = 1;
-    int128 quotient = c.D;
-    for (const auto& t : s->terms()) {
-      if (t.coef.small_den() != den) {
-        den = t.coef.small_den();
-        quotient = c.D / den;
-      }
-      int128 n;
-      if (__builtin_mul_overflow(quotient, static_cast<int128>(t.coef.small_num()), &n) || n >= kLimit || n <= -kLimit)
-        return nullptr;
-      c.n.push_back(n);
-    }
+    if (!detail::integer_numerators_128(*s, c.n, c.D)) return nullptr;
     cache.push_back(std::move(c));
     return &cache.back();
   };
@@ -1069,8 +1054,7 @@ std::optional<std::vector<Term>> accumulate_in_128_bits(const std::vector<Intege
                                                         const std::optional<InnerSymbol>& inner) {
   if ((D.w[2] | D.w[3]) != 0 || (D.w[1] >> 63) != 0) return std::nullopt;
   const auto d = static_cast<int128>((static_cast<uint128>(D.w[1]) << 64) | D.w[0]);
-  for (const auto& p : wide)
-    if (max_bits(p.na) + bit_length(magnitude(p.scale)) + max_bits(p.nb) > 126) return std::nullopt;
+  if (operand_bits(wide).pair > 126) return std::nullopt;
   std::vector<IntegerProduct<Int128WideTier>> narrow;
   for (const auto& p : wide) narrow.push_back({p.a, p.b, p.na, p.nb, p.scale});
   try {

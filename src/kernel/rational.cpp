@@ -139,6 +139,24 @@ Rational Rational::parse(std::string_view text) {
   return Rational(q);
 }
 
+bool Rational::to_wide(i128& n, i128& d) const noexcept {
+  if (!big_) {
+    n = num_;
+    d = den_;
+    return true;
+  }
+  auto narrow = [](mpz_srcptr z, i128& v) {
+    if (mpz_sizeinbase(z, 2) > 126) return false;
+    const std::size_t limbs = mpz_size(z);  // GMP limbs are 64 bits on this platform
+    static_assert(sizeof(mp_limb_t) == sizeof(std::uint64_t));
+    uint128 m = limbs > 0 ? mpz_getlimbn(z, 0) : 0;
+    if (limbs > 1) m |= static_cast<uint128>(mpz_getlimbn(z, 1)) << 64;
+    v = mpz_sgn(z) < 0 ? -static_cast<i128>(m) : static_cast<i128>(m);
+    return true;
+  };
+  return narrow(mpq_numref(big_->get_mpq_t()), n) && narrow(mpq_denref(big_->get_mpq_t()), d);
+}
+
 int Rational::sign() const noexcept {
   if (big_) return sgn(*big_);
   return (num_ > 0) - (num_ < 0);

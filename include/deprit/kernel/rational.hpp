@@ -57,6 +57,10 @@ class Rational {
   std::int64_t small_num() const noexcept { return num_; }
   std::int64_t small_den() const noexcept { return den_; }
 
+  // The value as n/d in lowest terms when both fit in 126 bits; false otherwise. No
+  // allocation: the kernel's integer paths read even GMP-held values this way.
+  bool to_wide(int128& n, int128& d) const noexcept;
+
   mpq_class to_mpq() const;
   mpz_class numerator() const;
   mpz_class denominator() const;

@@ -61,14 +61,14 @@ TEST(Transformation, InverseUndoesDirectToTheTruncationOrder) {
   EXPECT_TRUE(back[2].is_zero());
 }
 
-TEST(Transformation, DirectAndInverseAgreeWithTheTextbookTriangleAtOrderEight) {
+TEST(Transformation, DirectAndInverseAgreeWithTheTextbookTriangleAtOrderEleven) {
   // The engine computes the upper diagonals only in combinations; the textbook triangle
   // computes every entry, with {q, W} = ∂W/∂p and {p, W} = −∂W/∂q for a coordinate.
   const deprit::testing::SmallPhaseSpace small;
   std::mt19937 rng(17);
   std::vector<Series> W;
-  for (int m = 1; m <= 8; ++m) W.push_back(small.random(rng, 2));
-  const int N = 8;
+  for (int m = 1; m <= 11; ++m) W.push_back(small.random(rng, 2));
+  const int N = 11;
   const std::size_t p = small.s->symbol_index("p");
   const auto angle = deprit::testing::textbook_triangle({Series(small.s)}, W, small.space, N,
                                                         [&](const Series& w) { return partial_momentum(w, p, small.space); });

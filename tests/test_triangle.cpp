@@ -66,19 +66,37 @@ TEST(DepritNormalForm, RejectsASolverInconsistentWithH0) {
   EXPECT_THROW(deprit_normal_form({h.begin(), h.end()}, space, wrong, -1), std::invalid_argument);
 }
 
+TEST(DepritNormalForm, RejectsAGeneratorAlongAnotherAngleThatH0Drives) {
+  // K₀,₀ of (3.1) depends on N, so {H_0, W} has a −∂H_0/∂N ∂W/∂ν part that ω ∂W/∂μ lacks: a
+  // perturbation along μ + ν makes a W_2 that depends on ν, and the plan is inconsistent
+  // (the quick check fails and the full bracket decides).
+  const auto s = attitude::symbol_set();
+  const PhaseSpace space = attitude::phase_space(s);
+  const auto h = attitude::ordered_hamiltonian(s);
+  const int m[] = {0, 1, 1};
+  const std::vector<Series> H = {h[0], Series(s), Series::symbol(s, "kappa") * Series::cosine(s, m)};
+  HomologicalSolver solver(s->angle_index("mu"), -(Series::symbol(s, "a1") * Series::symbol(s, "M")));
+  EXPECT_THROW(deprit_normal_form(H, space, solver, 2), std::logic_error);
+  const int along_mu[] = {0, 1, 0};
+  const std::vector<Series> fine = {h[0], Series(s), Series::symbol(s, "kappa") * Series::cosine(s, along_mu)};
+  EXPECT_NO_THROW(deprit_normal_form(fine, space, solver, 2));
+}
+
 // --- The upper diagonals in combinations (docs/engine.md) ----------------------------------
 // The engine computes the top diagonals of the triangle only in the linear combinations
 // that the later diagonals and the outputs need; the textbook triangle computes every
-// entry. At order 8 diagonals 3–8 are combinations whether W_1 vanishes or not.
+// entry. At order 11 diagonals 10 and 11 are combinations, and 9 too when W_1 = 0, so that
+// combinations are formed from whole diagonals and from combinations of diagonals of
+// combinations.
 
-TEST(LieTransform, AgreesWithTheTextbookTriangleAtOrderEight) {
+TEST(LieTransform, AgreesWithTheTextbookTriangleAtOrderEleven) {
   const deprit::testing::SmallPhaseSpace small;
   std::mt19937 rng(2026);
   for (bool w1_zero : {true, false}) {
-    const std::vector<Series> f = {small.random(rng, 3), small.random(rng, 2), small.random(rng, 2)};
+    const std::vector<Series> f = {small.random(rng, 2), small.random(rng, 1), small.random(rng, 1)};
     std::vector<Series> W;
-    for (int m = 1; m <= 8; ++m) W.push_back(m == 1 && w1_zero ? Series(small.s) : small.random(rng, 2));
-    const int N = 8;
+    for (int m = 1; m <= 11; ++m) W.push_back(m == 1 && w1_zero ? Series(small.s) : small.random(rng, m <= 2 ? 2 : 1));
+    const int N = 11;
     const auto engine = lie_transform(f, W, small.space, N);
     const auto textbook = deprit::testing::textbook_triangle(f, W, small.space, N);
     ASSERT_EQ(engine.size(), textbook.size());

@@ -23,8 +23,10 @@ Rational choose(int n, int k);
 // one Poisson bracket per generator term instead of one per entry and generator term
 // (docs/engine.md). The top diagonal needs one combination (T[N][0]), the next ones a few
 // more, each generator term W_{k+1} ≠ 0 adding those of diagonal n + 1 + k; a diagonal that
-// needs more than about a third as many combinations as it has entries is computed whole,
-// and so are all the diagonals below it.
+// needs more than a fifth as many combinations as it has entries is computed whole, and so
+// are all the diagonals below it (each combination brackets fresh sums of entries, whose
+// derivatives a whole diagonal would not need: five combinations of diagonal 14 of order
+// 18 took 4.2 s, the whole diagonal 1.9 s).
 //
 // The first input may be a canonical coordinate, which is not a Poisson series: then
 // `first_bracket` gives {ξ, W} and the entry T[0][0] itself is never used as a series.

@@ -85,9 +85,8 @@ TEST(DepritNormalForm, RejectsAGeneratorAlongAnotherAngleThatH0Drives) {
 // --- The upper diagonals in combinations (docs/engine.md) ----------------------------------
 // The engine computes the top diagonals of the triangle only in the linear combinations
 // that the later diagonals and the outputs need; the textbook triangle computes every
-// entry. At order 11 diagonals 10 and 11 are combinations, and 9 too when W_1 = 0, so that
-// combinations are formed from whole diagonals and from combinations of diagonals of
-// combinations.
+// entry. At order 11 diagonals 9–11 are combinations when W_1 = 0 (11 takes diagonal 9's
+// through W_2), and 11 only otherwise.
 
 TEST(LieTransform, AgreesWithTheTextbookTriangleAtOrderEleven) {
   const deprit::testing::SmallPhaseSpace small;

@@ -72,7 +72,7 @@ std::vector<Triangle::Weights> Triangle::plan(int n) const {
   for (int D = horizon_; D >= n; --D) {
     auto& here = need[static_cast<std::size_t>(D)];
     add(here, first_column(D));
-    if (5 * here.size() > static_cast<std::size_t>(D + 1)) return {};  // whole, and so is everything below
+    if (here.size() > kMaxCombinations) return {};  // whole, and so is everything below
     if (D == n) return here;
     for (const auto& c : here) {
       const auto gamma = carried(c);

@@ -22,17 +22,18 @@ Rational choose(int n, int k);
 //     Σ_i c_i T[i][n−i] = γ_0 T[0][n] + Σ_k {Σ_r γ_{r+1} C(n−1−r, k) T[r][n−1−k−r], W_{k+1}},
 // one Poisson bracket per generator term instead of one per entry and generator term
 // (docs/engine.md). The top diagonal needs one combination (T[N][0]), the next ones a few
-// more, each generator term W_{k+1} ≠ 0 adding those of diagonal n + 1 + k; a diagonal that
-// needs more than a fifth as many combinations as it has entries is computed whole, and so
-// are all the diagonals below it (each combination brackets fresh sums of entries, whose
-// derivatives a whole diagonal would not need: five combinations of diagonal 14 of order
-// 18 took 4.2 s, the whole diagonal 1.9 s).
+// more, each generator term W_{k+1} ≠ 0 adding those of diagonal n + 1 + k. A diagonal that
+// needs more than kMaxCombinations is computed whole, and so are all the diagonals below it:
+// each combination brackets fresh sums of entries, whose derivatives a whole diagonal does
+// not need. Measured: diagonal 17 of order 19 in two combinations 16.2 s, whole 22.1 s; of
+// order 20 in three 31.5 s; diagonal 14 of order 18 in five 4.2 s, whole 1.9 s.
 //
 // The first input may be a canonical coordinate, which is not a Poisson series: then
 // `first_bracket` gives {ξ, W} and the entry T[0][0] itself is never used as a series.
 class Triangle {
  public:
   static constexpr std::size_t kParallelDiagonalPairs = 1u << 16;
+  static constexpr std::size_t kMaxCombinations = 2;
   using FirstBracket = std::function<Series(const Gradient& W)>;
   // W: the generator terms, which may grow between diagonals (the normal form appends
   // each W_n as it is found; a term not known yet counts as non-zero in the plan).

@@ -144,32 +144,17 @@ std::vector<Term> collect(KeyMap<V>& map, auto&& to_rational) {
 
 // Accumulator tiers. Each computes acc ± x·y; the machine-integer tiers throw Overflow
 // so that the caller can move to the next tier.
-struct Int64Tier {
-  using Num = std::int64_t;
-  using Acc = std::int64_t;
+template <class NumT, class AccT>
+struct CheckedIntegerTier {
+  using Num = NumT;
+  using Acc = AccT;
   static Acc mul(Num x, Num y) {
     Acc r;
-    if (__builtin_mul_overflow(x, y, &r)) throw Overflow{};
+    if (__builtin_mul_overflow(static_cast<Acc>(x), static_cast<Acc>(y), &r)) throw Overflow{};
     return r;
   }
   static void addmul(Acc& acc, const Acc& x, Num y, int sign) {
     // Subtract rather than negate: −p overflows for p = INT64_MIN.
-    Acc p;
-    if (__builtin_mul_overflow(x, y, &p) ||
-        (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
-      throw Overflow{};
-  }
-  static void add(Acc& acc, const Acc& x, int sign) {
-    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
-  }
-  static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
-};
-
-struct Int128Tier {
-  using Num = std::int64_t;
-  using Acc = i128;
-  static Acc mul(Num x, Num y) { return static_cast<Acc>(x) * y; }
-  static void addmul(Acc& acc, const Acc& x, Num y, int sign) {
     Acc p;
     if (__builtin_mul_overflow(x, static_cast<Acc>(y), &p) ||
         (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
@@ -180,30 +165,13 @@ struct Int128Tier {
   }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
 };
-
+using Int64Tier = CheckedIntegerTier<std::int64_t, std::int64_t>;
+using Int128Tier = CheckedIntegerTier<std::int64_t, i128>;
 // 128-bit accumulation of numerators wider than 64 bits, for sums whose every pair product
 // fits in 126 bits: the numerators of the order-10 to 14 series are 65–100 bits, their products
 // with the small coefficients of the other operand 80–95 bits, which 256-bit limbs would
 // carry at twice the cost.
-struct Int128WideTier {
-  using Num = int128;
-  using Acc = int128;
-  static Acc mul(Num x, Num y) {
-    Acc r;
-    if (__builtin_mul_overflow(x, y, &r)) throw Overflow{};
-    return r;
-  }
-  static void addmul(Acc& acc, const Acc& x, Num y, int sign) {
-    Acc p;
-    if (__builtin_mul_overflow(x, y, &p) ||
-        (sign > 0 ? __builtin_add_overflow(acc, p, &acc) : __builtin_sub_overflow(acc, p, &acc)))
-      throw Overflow{};
-  }
-  static void add(Acc& acc, const Acc& x, int sign) {
-    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
-  }
-  static Rational ratio(const Acc& v, const Acc& d) { return Rational::fraction(v, d); }
-};
+using Int128WideTier = CheckedIntegerTier<i128, i128>;
 
 struct BigTier {
   using Num = mpz_class;

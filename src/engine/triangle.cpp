@@ -24,7 +24,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
   // {H_0, W} = −Σ_k ∂H_0/∂p_k ∂W/∂q_k, so it suffices that −∂H_0/∂p_θ = ω (checked once) and
   // that W is free of every other angle whose momentum H_0 depends on; otherwise (or if
   // that fails) the full bracket is compared.
-  const Series& H0 = H_at(0);
+  const Series H0 = H_at(0);
   bool angle_free = true;
   for (const auto& pair : space.pairs()) angle_free = angle_free && partial_angle(H0, pair.angle).is_zero();
   std::vector<std::size_t> coupled;  // angles of the other pairs with ∂H_0/∂p ≠ 0

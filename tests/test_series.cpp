@@ -230,6 +230,14 @@ TEST_F(SeriesTest, MultiplyAndDivideByMonomialAreInverse) {
     ASSERT_EQ(multiply_by_monomial(divide_by_monomial(f, m), m), f) << "seed " << seed;
     // Multiplying by the monomial as a series gives the same.
     ASSERT_EQ(g, f * Series(S, std::vector<TermSpec>{TermSpec{Rational(1), m, false, {}}})) << "seed " << seed;
+    // A monomial free of the circle pairs (the frequency of a homological equation) shifts
+    // the keys in place; with them the terms are reduced again.
+    std::vector<int> plain = m;
+    plain[S->symbol_index("sI")] = plain[S->symbol_index("sJ")] = 0;
+    const Series h = multiply_by_monomial(f, plain);
+    ASSERT_EQ(normal_form_violation(h), "");
+    ASSERT_EQ(h, f * Series(S, std::vector<TermSpec>{TermSpec{Rational(1), plain, false, {}}})) << "seed " << seed;
+    ASSERT_EQ(divide_by_monomial(h, plain), f) << "seed " << seed;
     // Non-negative cosine powers can be multiplied in as well.
     std::vector<int> mc = m;
     mc[S->symbol_index("cJ")] = 2;

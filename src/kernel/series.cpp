@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "canonical.hpp"
@@ -211,6 +212,28 @@ bool operator==(const Series& a, const Series& b) {
 Series multiply_by_monomial(const Series& f, std::span<const int> exponents) {
   const auto& syms = *f.symbols();
   if (exponents.size() > syms.symbol_count()) throw std::invalid_argument("monomial has more exponents than symbols");
+  auto exponent = [&](std::size_t i) { return i < exponents.size() ? exponents[i] : 0; };
+  const bool circle_free = std::all_of(syms.circle_pairs().begin(), syms.circle_pairs().end(), [&](const CirclePair& p) {
+    return exponent(p.cos_index) == 0 && exponent(p.sin_index) == 0;
+  });
+  if (circle_free) {
+    // Nothing to reduce: the packed words add, and adding one constant to every key keeps
+    // their order (the frequency of a homological equation times ∂W/∂θ).
+    Digits e{};
+    for (std::size_t i = 0; i < exponents.size(); ++i) e[i] = exponents[i];
+    const auto shift = detail::pack_monomial(e);
+    std::vector<Term> out;
+    out.reserve(f.size());
+    for (const auto& t : f.terms()) {
+      for (std::size_t i = 0; i < exponents.size(); ++i)
+        if (e[i] != 0 && std::abs(t.key.exponent(i) + e[i]) > kDigitMax)
+          throw std::overflow_error("exponent of '" + syms.symbols()[i] + "' outside [-127, 127]");
+      Key k = t.key;
+      for (std::size_t w = 0; w < kMonomialWords; ++w) k.mono[w] += shift[w];
+      out.push_back({k, t.coef});
+    }
+    return Series::from_canonical(f.symbols(), std::move(out));
+  }
   detail::SeriesBuilder b(f.symbols(), f.size());
   for (const auto& t : f.terms()) {
     Digits d = detail::unpack_monomial(t.key);

@@ -195,6 +195,11 @@ Series& Series::operator*=(const Rational& factor) {
     terms_.clear();
     return *this;
   }
+  if (factor.is_one()) return *this;
+  if (factor == Rational(-1)) {
+    for (auto& t : terms_) t.coef = -t.coef;
+    return *this;
+  }
   for (auto& t : terms_) t.coef *= factor;
   return *this;
 }

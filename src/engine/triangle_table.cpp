@@ -142,8 +142,18 @@ Series Triangle::brackets(int i, int j) const {
 }
 
 void Triangle::extend_combinations(int n, const std::vector<Weights>& needed, const Series& input) {
+  // About the term pairs of one combination: each generator term by the largest series of
+  // the diagonal it meets (a thread is only worth it for many).
+  std::size_t pairs = 0;
+  for (int k = 0; k < n - 1 && static_cast<std::size_t>(k) < known(); ++k) {
+    const Diagonal& low = diagonals_[static_cast<std::size_t>(n - 1 - k)];
+    std::size_t largest = 0;
+    for (const auto& e : low.entries) largest = std::max(largest, e.series().size());
+    for (const auto& c : low.combinations) largest = std::max(largest, c.value.series().size());
+    pairs += largest * generator(static_cast<std::size_t>(k)).series().size();
+  }
   std::vector<Series> values(needed.size(), Series(space_.symbols()));
-  parallel_for(values.size(), threads_,
+  parallel_for(values.size(), pairs < kParallelDiagonalPairs ? 1 : threads_,
                [&](std::size_t c) { values[c] = combination_value(n, needed[c], input); });
   Diagonal& d = diagonals_.back();
   for (std::size_t c = 0; c < needed.size(); ++c) d.combinations.push_back({needed[c], Gradient(std::move(values[c]), space_)});

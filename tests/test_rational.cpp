@@ -230,6 +230,33 @@ TEST(Rational, FractionsOfWideIntegersAgainstMpq) {
   }
 }
 
+TEST(Rational, BigTimesSmallAgainstMpq) {
+  // A GMP-held value times a small one is cancelled in place: against mpq, with results
+  // that stay big, that come back to the small range, of either sign, and zero.
+  const mpz_class two64 = mpz_class(1) << 64;
+  const std::vector<mpq_class> bigs = {mpq_class(two64 + 1, 3), mpq_class(-(two64 * 3), 7), mpq_class(7, two64 - 1),
+                                       mpq_class(two64 * 9, 5 * 7 * 11)};
+  const std::vector<std::pair<std::int64_t, std::int64_t>> smalls = {
+      {1, 1}, {-1, 1}, {0, 1}, {3, 1}, {7, 3}, {-35, 4}, {11, std::int64_t(1) << 62}, {INT64_MAX, 9}, {1, 3}};
+  for (const auto& qb : bigs)
+    for (const auto& [n, d] : smalls) {
+      mpq_class q(qb);
+      q.canonicalize();
+      Rational a(q);
+      ASSERT_FALSE(a.is_small());
+      a *= Rational(n, d);
+      mpq_class expected = q * mpq_class(mpz_class(std::to_string(n)), mpz_class(std::to_string(d)));
+      expected.canonicalize();
+      ASSERT_TRUE(Matches(a, expected)) << q.get_str() << " * " << n << "/" << d;
+      ASSERT_EQ(a, Rational(expected));
+    }
+  // (2^64 + 1)/3 · 3/(2^64 + 1) would need a big factor; (3·2^62)/5 · 5/2^61 = 6 comes back.
+  Rational r(mpq_class(mpz_class(3) * (mpz_class(1) << 62), 5));
+  r *= Rational(5, std::int64_t(1) << 61);
+  EXPECT_TRUE(r.is_small());
+  EXPECT_EQ(r, Rational(6));
+}
+
 TEST(Rational, ToWideReadsValuesOfUpTo126Bits) {
   // Small values, GMP-held ones of up to 126 bits (either sign, numerator or denominator
   // the wide one), and none beyond.

@@ -72,15 +72,30 @@ Series partial_angle(const Series& f, std::size_t angle) {
   if (angle >= f.symbols()->angle_count()) throw std::invalid_argument("partial_angle: angle index out of range");
   std::vector<Term> out;
   out.reserve(f.size());
-  for (const auto& t : f.terms()) {
-    const int k = t.key.multiplier(angle);
-    if (k == 0) continue;
-    // d/dθ cos(x) = -k sin(x),  d/dθ sin(x) = k cos(x)
-    Key key = t.key;
-    key.trig ^= 1;
-    out.push_back({key, t.key.is_sin() ? t.coef * Rational(k) : t.coef * Rational(-k)});
+  // d/dθ cos(x) = -k sin(x), d/dθ sin(x) = k cos(x). The terms are ordered by argument, cos
+  // before sin, then by monomial: the derivative keeps the order of the arguments and swaps
+  // each argument's cos and sin blocks, so no sort is needed.
+  const auto& terms = f.terms();
+  auto derive = [&](std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      const Term& t = terms[i];
+      const int k = t.key.multiplier(angle);
+      if (k == 0) continue;
+      Key key = t.key;
+      key.trig ^= 1;
+      out.push_back({key, t.key.is_sin() ? t.coef * Rational(k) : t.coef * Rational(-k)});
+    }
+  };
+  for (std::size_t begin = 0; begin < terms.size();) {
+    const std::int64_t argument = terms[begin].key.argument();
+    std::size_t sin_begin = begin, end = begin;
+    while (sin_begin < terms.size() && terms[sin_begin].key.trig == Key::make_trig(argument, false)) ++sin_begin;
+    end = sin_begin;
+    while (end < terms.size() && terms[end].key.trig == Key::make_trig(argument, true)) ++end;
+    derive(sin_begin, end);    // sin → cos, first
+    derive(begin, sin_begin);  // cos → sin
+    begin = end;
   }
-  std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.key < b.key; });
   return Series::from_canonical(f.symbols(), std::move(out));
 }
 

@@ -215,6 +215,27 @@ Rational& Rational::operator*=(const Rational& o) {
     *this = from_wide(n, d);
     return *this;
   }
+  if (big_ && !o.big_) {
+    // In place, cross-cancelled by the small factor (a series scaled by a binomial, a
+    // derivative's multiplier): no temporaries.
+    if (o.num_ == 0) return *this = Rational();
+    mpz_ptr n = mpq_numref(big_->get_mpq_t()), d = mpq_denref(big_->get_mpq_t());
+    const auto on = static_cast<unsigned long>(o.num_ < 0 ? -o.num_ : o.num_);  // |INT64_MIN| is never small
+    const auto od = static_cast<unsigned long>(o.den_);
+    const unsigned long g1 = mpz_gcd_ui(nullptr, d, on), g2 = mpz_gcd_ui(nullptr, n, od);
+    if (g2 > 1) mpz_divexact_ui(n, n, g2);
+    mpz_mul_ui(n, n, on / g1);
+    if (o.num_ < 0) mpz_neg(n, n);
+    if (g1 > 1) mpz_divexact_ui(d, d, g1);
+    mpz_mul_ui(d, d, od / g2);
+    if (mpz_fits_slong_p(n) && mpz_fits_slong_p(d) && mpz_get_si(n) != std::numeric_limits<long>::min()) {
+      num_ = mpz_get_si(n);
+      den_ = mpz_get_si(d);
+      delete big_;
+      big_ = nullptr;
+    }
+    return *this;
+  }
   set_from_mpq(to_mpq() * o.to_mpq());
   return *this;
 }

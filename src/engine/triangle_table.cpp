@@ -208,8 +208,7 @@ void Triangle::correct(const Series& c, int from_row) {
     return;
   }
   for (auto& comb : d.combinations) {
-    Rational g(0);
-    for (std::size_t i = static_cast<std::size_t>(from_row); i < comb.c.size(); ++i) g += comb.c[i];
+    const Rational g = carried(comb.c)[static_cast<std::size_t>(from_row)];  // Σ_{i≥from_row} c_i
     if (!g.is_zero()) comb.value = Gradient(comb.value.series() + c * g, space_);
   }
 }

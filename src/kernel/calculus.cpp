@@ -88,9 +88,9 @@ Series partial_angle(const Series& f, std::size_t angle) {
   };
   for (std::size_t begin = 0; begin < terms.size();) {
     const std::int64_t argument = terms[begin].key.argument();
-    std::size_t sin_begin = begin, end = begin;
+    std::size_t sin_begin = begin;
     while (sin_begin < terms.size() && terms[sin_begin].key.trig == Key::make_trig(argument, false)) ++sin_begin;
-    end = sin_begin;
+    std::size_t end = sin_begin;
     while (end < terms.size() && terms[end].key.trig == Key::make_trig(argument, true)) ++end;
     derive(sin_begin, end);    // sin → cos, first
     derive(begin, sin_begin);  // cos → sin

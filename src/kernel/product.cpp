@@ -275,14 +275,15 @@ struct Int256Tier {
 };
 
 // Multiply-accumulate policies of the grouped product: operands prepared once per row or
-// column, then acc ± a·b per pair.
+// column, then acc += a·b per pair (into the product of two groups; its sign is applied when
+// it is added to a row, by add(acc, x, ±1)).
 template <class Tier>
 struct CheckedMac {
   using A = typename Tier::Acc;
   using B = typename Tier::Num;
   static const A& prepare_a(const A& a) { return a; }
   static const B& prepare_b(const B& b) { return b; }
-  static void mac(A& acc, const A& a, const B& b, int sign) { Tier::addmul(acc, a, b, sign); }
+  static void mac(A& acc, const A& a, const B& b) { Tier::addmul(acc, a, b, +1); }
   static void add(A& acc, const A& x, int sign) { Tier::add(acc, x, sign); }
 };
 
@@ -323,7 +324,7 @@ struct UncheckedWideMac {
     if constexpr (YL > 1) b.w[1] = static_cast<std::uint64_t>(m >> 64);
     return b;
   }
-  static void mac(Wide& acc, const A& a, const B& b, int sign) {
+  static void mac(Wide& acc, const A& a, const B& b) {
     std::uint64_t p[4] = {0, 0, 0, 0};
     for (std::size_t j = 0; j < YL; ++j) {
       std::uint64_t carry = 0;
@@ -334,7 +335,7 @@ struct UncheckedWideMac {
       }
       if (XL + j < 4) p[XL + j] = carry;
     }
-    add_limbs(acc, p, (a.negative != b.negative) != (sign < 0));
+    add_limbs(acc, p, a.negative != b.negative);
   }
   static void add(Wide& acc, const Wide& x, int sign) { add_limbs(acc, x.w.data(), sign < 0); }
 
@@ -364,7 +365,7 @@ struct UncheckedInt128Mac {
   using B = int128;
   static const A& prepare_a(const A& a) { return a; }
   static const B& prepare_b(const B& b) { return b; }
-  static void mac(int128& acc, const A& a, const B& b, int sign) { add(acc, a * b, sign); }
+  static void mac(int128& acc, const A& a, const B& b) { acc += a * b; }
   static void add(int128& acc, const int128& x, int sign) { acc = sign > 0 ? acc + x : acc - x; }
 };
 
@@ -726,7 +727,7 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
               for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
                 Acc* r = product.data() + (A.exponent[i] - a_lo);
                 const auto& x = ca[i - A.begin[g]];
-                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j], +1);
+                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
               }
               pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
                 Acc* row = out.row(k) + base + static_cast<std::size_t>(a_lo + b_lo);

@@ -401,9 +401,10 @@ TEST_F(ProductTest, LargeProductsEqualSumsOfSmallerProducts) {
 }
 
 TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
-  // Series dense in the exponent of one symbol (cI from 0 to 6, or M, a3, kappa — first,
-  // last and middle digits of their packed word — over negative and positive exponents: the
-  // inner symbol of the grouped product, chosen by the kernel from the operands) are
+  // Series dense in the exponent of one symbol (cI from 0 to 6, sJ from −3 to 3, or M, a3,
+  // kappa — first, last and middle digits of their packed word — over negative and positive
+  // exponents: the inner symbol of the grouped product, chosen by the kernel from the
+  // operands; the circle reduction of a row differs for a cosine, a sine and neither) are
   // multiplied group by group once a product has more than 2^12 pairs. Splitting f into
   // pieces of fewer pairs gives the flat product of each piece: f g = Σ f_i g, in every
   // accumulator tier, on one thread and on two (above 2^18 pairs).
@@ -425,7 +426,7 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
   };
   for (const auto& [inner, lo, hi, harmonics] :
        {std::tuple<std::string, int, int, int>{"cI", 0, 6, 1}, {"cI", 0, 6, 3}, {"M", -4, 4, 2}, {"a3", -5, 3, 1},
-        {"kappa", -3, 5, 1}}) {
+        {"kappa", -3, 5, 1}, {"sJ", -3, 3, 1}}) {
     const Series f = dense(inner, lo, hi, harmonics), g = dense(inner, lo, hi, 1);
     ASSERT_GT(f.size() * g.size(), std::size_t(1) << 14);
     const Series split = split_product(f, g, (f.size() * g.size() >> 11) + 1, std::size_t(1) << 12);

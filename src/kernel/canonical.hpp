@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -158,10 +159,42 @@ inline bool is_reduced(const Digits& d, const std::vector<CirclePair>& circles) 
 
 std::int64_t binomial(int n, int k);
 
-// Rewrites c^a s^k (for every circle pair) in the basis {c^a, c^a s : a >= 0} ∪
-// {s^k, c s^k : k < 0}, calling emit(digits, integer factor) for each basis monomial.
-// Throws std::domain_error for a negative power of a circle cosine, which is not in
-// Q[c, s, 1/s].
+inline std::int64_t checked_product(std::int64_t x, std::int64_t y) {
+  std::int64_t r;
+  if (__builtin_mul_overflow(x, y, &r)) throw std::overflow_error("circle reduction factor overflow");
+  return r;
+}
+
+// Rewrites c^a s^k of one circle pair (c² + s² = 1) in the basis
+// {c^a, c^a s : a >= 0} ∪ {s^k, c s^k : k < 0}, calling emit(a', k', integer factor) for each
+// basis monomial c^a' s^k'. Throws std::domain_error for a negative power of the cosine,
+// which is not in Q[c, s, 1/s].
+template <class Emit>
+void reduce_circle_pair(int a, int k, std::int64_t factor, Emit&& emit) {
+  if (a < 0) throw std::domain_error("negative power of a circle cosine is outside Q[c, s, 1/s]");
+  // s^k with k >= 0: s^(k mod 2) (1 - c^2)^(k div 2).
+  auto reduce_sine_power = [&](int ca, int sk, std::int64_t f) {
+    const int q = sk / 2, r = sk % 2;
+    for (int j = 0; j <= q; ++j) emit(ca + 2 * j, r, checked_product(f, (j % 2 ? -1 : 1) * binomial(q, j)));
+  };
+  if (k >= 0) {
+    reduce_sine_power(a, k, factor);
+  } else if (a <= 1) {
+    emit(a, k, factor);
+  } else {
+    // c^a = c^(a mod 2) (1 - s^2)^(a div 2); powers of s that become >= 0 reduce again.
+    const int q = a / 2, r = a % 2;
+    for (int j = 0; j <= q; ++j) {
+      const std::int64_t f = checked_product(factor, (j % 2 ? -1 : 1) * binomial(q, j));
+      if (k + 2 * j < 0)
+        emit(r, k + 2 * j, f);
+      else
+        reduce_sine_power(r, k + 2 * j, f);
+    }
+  }
+}
+
+// The same for every circle pair from `from` on, calling emit(digits, integer factor).
 template <class Emit>
 void reduce_circles(const Digits& d, const std::vector<CirclePair>& circles, std::size_t from, std::int64_t factor,
                     Emit&& emit) {
@@ -170,39 +203,12 @@ void reduce_circles(const Digits& d, const std::vector<CirclePair>& circles, std
     return;
   }
   const CirclePair p = circles[from];
-  const int a = d[p.cos_index], k = d[p.sin_index];
-  if (a < 0) throw std::domain_error("negative power of a circle cosine is outside Q[c, s, 1/s]");
   Digits e = d;
-  auto with = [&](int ca, int sk, std::int64_t f) {
-    e[p.cos_index] = ca;
-    e[p.sin_index] = sk;
+  reduce_circle_pair(d[p.cos_index], d[p.sin_index], factor, [&](int a, int k, std::int64_t f) {
+    e[p.cos_index] = a;
+    e[p.sin_index] = k;
     reduce_circles(e, circles, from + 1, f, emit);
-  };
-  auto times = [](std::int64_t x, std::int64_t y) {
-    std::int64_t r;
-    if (__builtin_mul_overflow(x, y, &r)) throw std::overflow_error("circle reduction factor overflow");
-    return r;
-  };
-  // s^k with k >= 0: s^(k mod 2) (1 - c^2)^(k div 2).
-  auto reduce_sine_power = [&](int ca, int sk, std::int64_t f) {
-    const int q = sk / 2, r = sk % 2;
-    for (int j = 0; j <= q; ++j) with(ca + 2 * j, r, times(f, (j % 2 ? -1 : 1) * binomial(q, j)));
-  };
-  if (k >= 0) {
-    reduce_sine_power(a, k, factor);
-  } else if (a <= 1) {
-    with(a, k, factor);
-  } else {
-    // c^a = c^(a mod 2) (1 - s^2)^(a div 2); powers of s that become >= 0 reduce again.
-    const int q = a / 2, r = a % 2;
-    for (int j = 0; j <= q; ++j) {
-      std::int64_t f = times(factor, (j % 2 ? -1 : 1) * binomial(q, j));
-      if (k + 2 * j < 0)
-        with(r, k + 2 * j, f);
-      else
-        reduce_sine_power(r, k + 2 * j, f);
-    }
-  }
+  });
 }
 
 // The canonical trigonometric word of ±argument: cos(−x) = cos x, sin(−x) = −sin x, and

@@ -611,27 +611,36 @@ std::optional<InnerSymbol> choose_inner_symbol(std::span<const ProductTerm> term
   return InnerSymbol(best);
 }
 
-// Dense rows of accumulators, one per outer key, `width` inner exponents each.
+// Dense rows of accumulators, one per outer key, `width` inner exponents each, numbered in
+// the order they were first asked for (the numbers stay valid as rows are added; the
+// pointers do not).
 template <class Acc>
 class Rows {
  public:
-  Rows(std::size_t width, std::size_t expected) : width_(width), index_(expected) {}
-  Acc* row(const Key& outer) {
+  Rows(std::size_t width, std::size_t expected) : width_(width), index_(expected) { keys_.reserve(expected); }
+  std::size_t width() const { return width_; }
+  std::size_t size() const { return keys_.size(); }
+  std::uint32_t index(const Key& outer) {
     std::uint32_t& r = index_[outer];
     if (r == 0) {
       cells_.resize(cells_.size() + width_);
-      r = static_cast<std::uint32_t>(cells_.size() / width_);
+      keys_.push_back(outer);
+      r = static_cast<std::uint32_t>(keys_.size());
     }
-    return cells_.data() + (r - 1) * width_;
+    return r - 1;
   }
+  Acc* row(const Key& outer) { return at(index(outer)); }
+  Acc* at(std::size_t r) { return cells_.data() + r * width_; }
+  const Key& key(std::size_t r) const { return keys_[r]; }
   template <class F>
   void for_each(F&& f) {
-    index_.for_each([&](const Key& k, std::uint32_t r) { f(k, cells_.data() + (r - 1) * width_); });
+    for (std::size_t r = 0; r < keys_.size(); ++r) f(keys_[r], at(r));
   }
 
  private:
   std::size_t width_;
   KeyMap<std::uint32_t> index_;  // outer key → 1 + its row
+  std::vector<Key> keys_;
   std::vector<Acc> cells_;
 };
 
@@ -652,12 +661,10 @@ OperandBits operand_bits(const std::vector<IntegerProduct<Tier>>& products) {
   return bits;
 }
 
-// Calls emit(key, exponents, value) for each non-zero accumulated term (unreduced
-// monomials), so that the caller can reduce the terms without an intermediate map;
-// reserve(n) first, with their number n.
-template <class Tier, class Reserve, class Emit>
-void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const InnerSymbol& inner,
-                        std::size_t sizes, Reserve&& reserve, Emit&& emit) {
+// The accumulated rows (unreduced monomials), over the inner exponents lo, lo + 1, ….
+template <class Tier>
+Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products,
+                                            const InnerSymbol& inner, std::size_t sizes, int& lo) {
   using Acc = typename Tier::Acc;
   using Num = typename Tier::Num;
   // One grouping per distinct operand (the derivatives of one entry enter several products).
@@ -668,27 +675,28 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
   }
   std::sort(operands.begin(), operands.end());
   operands.erase(std::unique(operands.begin(), operands.end()), operands.end());
-  std::vector<Groups> grouped;
-  for (const Series* s : operands) grouped.push_back(group_terms(*s, inner));
+  std::size_t pairs = 0;
+  for (const auto& p : products) pairs += p.a->size() * p.b->size();
+  const std::size_t threads = pairs < kParallelPairs ? 1 : hardware_threads();
+  std::vector<Groups> grouped(operands.size());
+  parallel_for(operands.size(), threads, [&](std::size_t i) { grouped[i] = group_terms(*operands[i], inner); });
   auto groups_of = [&](const Series* s) -> const Groups& {
     return grouped[static_cast<std::size_t>(std::lower_bound(operands.begin(), operands.end(), s) - operands.begin())];
   };
-  int lo = INT32_MAX, hi = INT32_MIN;
+  lo = INT32_MAX;
+  int hi = INT32_MIN;
   struct Unit {
     std::size_t product, group, pairs;
   };
   std::vector<Unit> units;
-  std::size_t pairs = 0;
   for (std::size_t p = 0; p < products.size(); ++p) {
     const Groups& A = groups_of(products[p].a);
     const Groups& B = groups_of(products[p].b);
     lo = std::min(lo, A.min_exponent + B.min_exponent);
     hi = std::max(hi, A.max_exponent + B.max_exponent);
     for (std::size_t g = 0; g < A.groups(); ++g) units.push_back({p, g, A.size(g) * B.term.size()});
-    pairs += products[p].a->size() * products[p].b->size();
   }
   const std::size_t width = static_cast<std::size_t>(hi - lo) + 1;
-  const std::size_t threads = pairs < kParallelPairs ? 1 : hardware_threads();
   const std::size_t expected = sizes / (width * threads) + 16;
   std::vector<Rows<Acc>> rows;
   for (std::size_t t = 0; t < threads; ++t) rows.emplace_back(width, expected);
@@ -767,19 +775,121 @@ void accumulate_grouped(const std::vector<IntegerProduct<Tier>>& products, const
       for (std::size_t e = 0; e < width; ++e)
         if (src[e] != 0) Tier::addmul(dst[e], src[e], Num(1), +1);
     });
+  return std::move(rows[0]);
+}
+
+// The circle reduction of accumulated rows, row by row. Along a row only the inner exponent
+// varies, so the circle pairs without the inner symbol are reduced once per row, and the
+// inner symbol's pair once per cell into rows looked up once per row; each basis monomial
+// then costs one multiply-add instead of a reduction of its digits and a hash look-up.
+// Rows are split among `threads`; `lo` becomes the first inner exponent of the result.
+template <class Tier>
+Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& lo, const InnerSymbol& x,
+                                            const std::vector<CirclePair>& circles, std::size_t threads) {
+  using Acc = typename Tier::Acc;
+  using Num = typename Tier::Num;
+  std::optional<CirclePair> own;  // the inner symbol's pair
+  std::vector<CirclePair> others;
+  for (const auto& p : circles)
+    if (p.cos_index == x.symbol || p.sin_index == x.symbol)
+      own = p;
+    else
+      others.push_back(p);
+  const bool inner_is_cos = own && own->cos_index == x.symbol;
+  const std::size_t fixed_symbol = !own ? x.symbol : inner_is_cos ? own->sin_index : own->cos_index;
+  const InnerSymbol fixed_digit(fixed_symbol);  // the other symbol of the pair, fixed along a row
+  // The inner exponents of the basis: c^a s^k (k >= 0) gives c^(a + 2j), j <= k/2, and
+  // c^a s^k (k < 0) at most c^a; s^k gives s^k (k < 0) or s^0, s^1.
+  const int hi = lo + static_cast<int>(in.width()) - 1;
+  int out_lo = lo, out_hi = hi;
+  if (inner_is_cos) {
+    int k_max = 0;
+    for (std::size_t r = 0; r < in.size(); ++r) k_max = std::max(k_max, in.key(r).exponent(fixed_symbol));
+    out_lo = 0;
+    out_hi = std::max(hi + k_max, 1);
+  } else if (own) {
+    out_lo = std::min(lo, 0);
+    out_hi = std::max(hi, 1);
+  }
+  out_lo = std::max(out_lo, -kDigitMax);
+  out_hi = std::min(out_hi, kDigitMax);
+  const std::size_t out_width = static_cast<std::size_t>(out_hi - out_lo) + 1;
+  auto out_of_range = [] { return std::overflow_error("exponent of a circle function would leave [-127, 127]"); };
+
+  std::vector<Rows<Acc>> outs;
+  for (std::size_t t = 0; t < threads; ++t) outs.emplace_back(out_width, in.size() / threads + 16);
+  split_work(
+      in.size(), threads, [](std::size_t) { return std::size_t{1}; },
+      [&](std::size_t t, std::size_t first, std::size_t last) {
+        Rows<Acc>& out = outs[t];
+        struct Target {
+          Key base;  // the row's key with the other pairs reduced
+          std::int64_t factor;
+          std::vector<std::pair<int, std::uint32_t>> rows;  // (exponent of fixed_symbol, row in out)
+        };
+        std::vector<Target> targets;
+        for (std::size_t r = first; r < last; ++r) {
+          const Key& key = in.key(r);
+          const Acc* cells = in.at(r);
+          targets.clear();
+          detail::reduce_circles(detail::unpack_monomial(key), others, 0, 1, [&](const Digits& e, std::int64_t f) {
+            targets.push_back({Key{detail::pack_monomial(e), key.trig}, f, {}});
+          });
+          if (!own) {
+            for (const auto& target : targets) {
+              Acc* dst = out.row(target.base);
+              for (std::size_t e = 0; e < in.width(); ++e)
+                if (cells[e] != 0) Tier::addmul(dst[e], cells[e], Num(target.factor), +1);
+            }
+            continue;
+          }
+          const int fixed = key.exponent(fixed_symbol);
+          auto row_of = [&](Target& target, int v) {
+            for (const auto& [value, index] : target.rows)
+              if (value == v) return out.at(index);
+            const std::uint32_t index = out.index(fixed_digit.outer(target.base, fixed - v));
+            target.rows.push_back({v, index});
+            return out.at(index);
+          };
+          for (std::size_t e = 0; e < in.width(); ++e) {
+            if (cells[e] == 0) continue;
+            const int v = lo + static_cast<int>(e);
+            detail::reduce_circle_pair(inner_is_cos ? v : fixed, inner_is_cos ? fixed : v, 1,
+                                       [&](int a, int k, std::int64_t f) {
+                                         const int cell = inner_is_cos ? a : k, other = inner_is_cos ? k : a;
+                                         if (cell < out_lo || cell > out_hi || other > kDigitMax) throw out_of_range();
+                                         const auto at = static_cast<std::size_t>(cell - out_lo);
+                                         for (auto& target : targets)
+                                           Tier::addmul(row_of(target, other)[at], cells[e],
+                                                        Num(detail::checked_product(f, target.factor)), +1);
+                                       });
+          }
+        }
+      });
+  for (std::size_t t = 1; t < threads; ++t)
+    outs[t].for_each([&](const Key& k, Acc* src) {
+      Acc* dst = outs[0].row(k);
+      for (std::size_t e = 0; e < out_width; ++e)
+        if (src[e] != 0) Tier::add(dst[e], src[e], +1);
+    });
+  lo = out_lo;
+  return std::move(outs[0]);
+}
+
+template <class Acc>
+std::vector<Term> collect_rows(Rows<Acc>& rows, int lo, const InnerSymbol& inner, auto&& to_rational) {
   std::size_t nonzero = 0;
-  rows[0].for_each([&](const Key&, Acc* row) {
-    nonzero += static_cast<std::size_t>(std::count_if(row, row + width, [](const Acc& v) { return v != 0; }));
+  rows.for_each([&](const Key&, Acc* row) {
+    nonzero += static_cast<std::size_t>(std::count_if(row, row + rows.width(), [](const Acc& v) { return v != 0; }));
   });
-  reserve(nonzero);
-  rows[0].for_each([&](const Key& k, Acc* row) {
-    Digits d = detail::unpack_monomial(k);  // once per row: the cells differ in one digit
-    for (std::size_t e = 0; e < width; ++e)
-      if (row[e] != 0) {
-        d[inner.symbol] = lo + static_cast<int>(e);
-        emit(inner.outer(k, -(lo + static_cast<int>(e))), d, row[e]);
-      }
+  std::vector<Term> terms;
+  terms.reserve(nonzero);
+  rows.for_each([&](const Key& k, Acc* row) {
+    for (std::size_t e = 0; e < rows.width(); ++e)
+      if (row[e] != 0) terms.push_back({inner.outer(k, -(lo + static_cast<int>(e))), to_rational(row[e])});
   });
+  std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) { return x.key < y.key; });
+  return terms;
 }
 
 template <class Tier>
@@ -793,37 +903,29 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
   }
   const auto ratio = [&](const Acc& v) { return Tier::ratio(v, D); };
   const std::size_t expected = std::min(2 * pairs, 4 * sizes + 64);
-  const auto reserve = [](KeyMap<Acc>& map) { return [&map](std::size_t n) { map.reserve(n); }; };
-  if (circles.empty()) {
-    KeyMap<Acc> raw(inner ? 0 : expected);
-    if (inner)
-      accumulate_grouped(products, *inner, sizes, reserve(raw),
-                         [&](const Key& k, const Digits&, Acc& v) { raw[k] = std::move(v); });
-    else
-      accumulate_flat(products, pairs, sizes, raw);
-    return collect(raw, ratio);
+  if (inner) {
+    int lo = 0;
+    Rows<Acc> rows = accumulate_grouped(products, *inner, sizes, lo);
+    if (!circles.empty())
+      rows = reduce_circle_rows<Tier>(rows, lo, *inner, circles, pairs < kParallelPairs ? 1 : hardware_threads());
+    return collect_rows(rows, lo, *inner, ratio);
   }
+  KeyMap<Acc> raw(expected);
+  accumulate_flat(products, pairs, sizes, raw);
+  if (circles.empty()) return collect(raw, ratio);
   // Each distinct unreduced monomial is reduced once (see the top of this file).
-  KeyMap<Acc> reduced(0);
-  auto reduce_digits = [&](const Key& k, const Digits& d, Acc& v) {
+  KeyMap<Acc> reduced(raw.size());
+  raw.for_each([&](const Key& k, Acc& v) {
+    if (v == 0) return;
+    const Digits d = detail::unpack_monomial(k);
     if (detail::is_reduced(d, circles)) {
-      Tier::addmul(reduced[k], v, typename Tier::Num(1), +1);
+      Tier::add(reduced[k], v, +1);
       return;
     }
     detail::reduce_circles(d, circles, 0, 1, [&](const Digits& e, std::int64_t f) {
       Tier::addmul(reduced[Key{detail::pack_monomial(e), k.trig}], v, typename Tier::Num(f), +1);
     });
-  };
-  if (inner) {
-    accumulate_grouped(products, *inner, sizes, reserve(reduced), reduce_digits);
-  } else {
-    KeyMap<Acc> raw(expected);
-    accumulate_flat(products, pairs, sizes, raw);
-    reduced.reserve(raw.size());
-    raw.for_each([&](const Key& k, Acc& v) {
-      if (v != 0) reduce_digits(k, detail::unpack_monomial(k), v);
-    });
-  }
+  });
   return collect(reduced, ratio);
 }
 

@@ -292,10 +292,27 @@ constexpr std::size_t kParallelDerivativeTerms = 1u << 14;
 Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& space) {
   // Each bracket contributes factor (∂f/∂q ∂g/∂p − ∂f/∂p ∂g/∂q) for every canonical pair; a
   // momentum derivative is only asked for when its partner angle derivative is not zero.
-  // The momentum derivatives (chain rules through the state functions) are the costly ones
-  // and are computed on first use: those of a large sum are computed first, on all cores.
-  std::vector<std::pair<const Gradient*, std::size_t>> momentum_derivatives;
-  std::size_t terms_to_differentiate = 0;
+  // The derivatives are computed on first use; those of a large sum are computed first, on
+  // all cores (the momentum derivatives, chain rules through the state functions, are the
+  // costly ones).
+  using Derivative = std::pair<const Gradient*, std::size_t>;  // (function, canonical pair)
+  auto compute = [](std::vector<Derivative>& jobs, auto&& derivative) {
+    std::sort(jobs.begin(), jobs.end());
+    jobs.erase(std::unique(jobs.begin(), jobs.end()), jobs.end());
+    std::size_t terms = 0;
+    for (const auto& [g, k] : jobs) terms += g->series().size();
+    parallel_for(jobs.size(), terms < kParallelDerivativeTerms ? 1 : hardware_threads(),
+                 [&](std::size_t j) { derivative(*jobs[j].first, jobs[j].second); });
+  };
+  std::vector<Derivative> angle_derivatives, momentum_derivatives;
+  for (const auto& t : terms) {
+    if (t.factor.is_zero() || t.f->series().is_zero() || t.g->series().is_zero()) continue;
+    for (std::size_t k = 0; k < space.pairs().size(); ++k) {
+      angle_derivatives.push_back({t.f, k});
+      angle_derivatives.push_back({t.g, k});
+    }
+  }
+  compute(angle_derivatives, [](const Gradient& g, std::size_t k) { g.dq(k); });
   for (const auto& t : terms) {
     if (t.factor.is_zero() || t.f->series().is_zero() || t.g->series().is_zero()) continue;
     for (std::size_t k = 0; k < space.pairs().size(); ++k) {
@@ -303,14 +320,7 @@ Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& spa
       if (!t.g->dq(k).is_zero()) momentum_derivatives.push_back({t.f, k});
     }
   }
-  std::sort(momentum_derivatives.begin(), momentum_derivatives.end());
-  momentum_derivatives.erase(std::unique(momentum_derivatives.begin(), momentum_derivatives.end()),
-                             momentum_derivatives.end());
-  for (const auto& [g, k] : momentum_derivatives) terms_to_differentiate += g->series().size();
-  if (terms_to_differentiate >= kParallelDerivativeTerms)
-    parallel_for(momentum_derivatives.size(), hardware_threads(), [&](std::size_t j) {
-      momentum_derivatives[j].first->dp(momentum_derivatives[j].second);
-    });
+  compute(momentum_derivatives, [](const Gradient& g, std::size_t k) { g.dp(k); });
   std::vector<ProductTerm> products;
   for (const auto& t : terms) {
     if (t.factor.is_zero() || t.f->series().is_zero() || t.g->series().is_zero()) continue;

@@ -87,6 +87,33 @@ void check_product_range(const SymbolSet& syms, const Extremes& a, const Extreme
       throw std::overflow_error("product: multiplier of '" + syms.angles()[j] + "' would leave [-127, 127]");
 }
 
+// The distinct operands of a sum, in the order they first appear.
+std::vector<const Series*> distinct_operands(std::span<const ProductTerm> terms) {
+  std::vector<const Series*> operands;
+  for (const auto& t : terms)
+    for (const Series* s : {t.a, t.b})
+      if (std::find(operands.begin(), operands.end(), s) == operands.end()) operands.push_back(s);
+  return operands;
+}
+std::size_t operand_index(const std::vector<const Series*>& operands, const Series* s) {
+  return static_cast<std::size_t>(std::find(operands.begin(), operands.end(), s) - operands.begin());
+}
+
+// Below this many operand terms a second thread costs more than the work per operand (its
+// extremes, its integer numerators) that it would share.
+constexpr std::size_t kParallelOperandTerms = 1u << 15;
+
+// f(operand) for each operand, on all cores when they have many terms.
+template <class R, class F>
+std::vector<R> per_operand(const std::vector<const Series*>& operands, F&& f) {
+  std::size_t terms = 0;
+  for (const Series* s : operands) terms += s->size();
+  std::vector<R> out(operands.size());
+  parallel_for(operands.size(), terms < kParallelOperandTerms ? 1 : hardware_threads(),
+               [&](std::size_t i) { out[i] = f(*operands[i]); });
+  return out;
+}
+
 // Calls add(key, sign) for the (up to) two terms of the product of keys a and b, with
 // the unreduced monomial a.mono + b.mono.
 template <class Add>
@@ -1069,20 +1096,19 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
 // formed in 128 bits, without GMP (only the per-product denominators and scales use it).
 // False if a numerator or scale needs more than 126 bits, or D more than 254.
 bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerProduct<Int256Tier>>& out, Wide& wide_D) {
+  if (!std::all_of(terms.begin(), terms.end(), [](const ProductTerm& t) { return t.factor.is_small(); })) return false;
   struct Numerators {
-    const Series* s;
     std::vector<int128> n;
-    int128 D;
+    int128 D = 1;
+    bool fit = false;
   };
-  std::vector<Numerators> cache;
-  auto numerators = [&](const Series* s) -> const Numerators* {
-    for (const auto& c : cache)
-      if (c.s == s) return &c;
-    Numerators c{s, {}, 1};
-    if (!detail::integer_numerators_128(*s, c.n, c.D)) return nullptr;
-    cache.push_back(std::move(c));
-    return &cache.back();
-  };
+  const auto operands = distinct_operands(terms);
+  const auto numerators = per_operand<Numerators>(operands, [](const Series& s) {
+    Numerators c;
+    c.fit = detail::integer_numerators_128(s, c.n, c.D);
+    return c;
+  });
+  if (!std::all_of(numerators.begin(), numerators.end(), [](const Numerators& c) { return c.fit; })) return false;
   auto to_mpz_128 = [](int128 v) {
     const uint128 m = magnitude(v);
     mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
@@ -1093,17 +1119,12 @@ bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerPro
   mpz_class D = 1;
   std::vector<mpz_class> dens;
   for (const auto& t : terms) {
-    if (!t.factor.is_small()) return false;
-    const Numerators* a = numerators(t.a);
-    if (!a) return false;
-    const int128 Da = a->D;
-    std::vector<int128> na = a->n;  // copied before the cache may grow
-    const Numerators* b = numerators(t.b);
-    if (!b) return false;
-    mpz_class den = to_mpz_128(Da) * to_mpz_128(b->D) * 2 * t.factor.small_den();
+    const Numerators& a = numerators[operand_index(operands, t.a)];
+    const Numerators& b = numerators[operand_index(operands, t.b)];
+    mpz_class den = to_mpz_128(a.D) * to_mpz_128(b.D) * 2 * t.factor.small_den();
     mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), den.get_mpz_t());
     dens.push_back(std::move(den));
-    out.push_back({t.a, t.b, std::move(na), b->n, 0});
+    out.push_back({t.a, t.b, a.n, b.n, 0});
   }
   if (mpz_sizeinbase(D.get_mpz_t(), 2) > 254) return false;
   mpz_export(wide_D.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
@@ -1184,21 +1205,17 @@ Series sum_of_products(std::span<const ProductTerm> terms) {
   if (terms.empty()) throw std::invalid_argument("sum_of_products needs at least one product");
   const SymbolSetPtr& symbols = terms[0].a->symbols();
   std::vector<ProductTerm> live;
-  std::vector<std::pair<const Series*, Extremes>> extremes;  // once per distinct operand
-  auto extremes_for = [&](const Series* s) -> const Extremes& {
-    for (const auto& [series, x] : extremes)
-      if (series == s) return x;
-    return extremes.emplace_back(s, extremes_of(*s)).second;
-  };
   for (const auto& t : terms) {
     require_same_symbols(*terms[0].a, *t.a);
     require_same_symbols(*t.a, *t.b);
     if (t.a->is_zero() || t.b->is_zero() || t.factor.is_zero()) continue;
-    const Extremes xa = extremes_for(t.a);
-    check_product_range(*symbols, xa, extremes_for(t.b));
     live.push_back(t);
   }
   if (live.empty()) return Series(symbols);
+  const auto operands = distinct_operands(live);
+  const auto extremes = per_operand<Extremes>(operands, extremes_of);
+  for (const auto& t : live)
+    check_product_range(*symbols, extremes[operand_index(operands, t.a)], extremes[operand_index(operands, t.b)]);
   return Series::from_canonical(symbols, sum_terms(live, *symbols));
 }
 

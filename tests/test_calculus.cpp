@@ -439,6 +439,14 @@ TEST_F(CalculusTest, PhaseSpaceRejectsInconsistentCircleStateFunctions) {
     EXPECT_THROW(space.declare_state_function("cJ", {{"M", -(cJ * iM1)}}), std::invalid_argument);  // twice
     EXPECT_THROW(space.declare_state_function("cI", {{"n", iM1}}), std::invalid_argument);          // not a momentum
     EXPECT_THROW(space.declare_state_function("zz", {}), std::invalid_argument);
+    // A state function is a function of the momenta: a derivative along an angle is refused.
+    const int m[] = {1, 0, 0};
+    try {
+      space.declare_state_function("cI", {{"L", iM1 * Series::cosine(S, m)}});
+      ADD_FAILURE() << "a derivative with cos(ell) was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("depends on the angles"), std::string::npos) << e.what();
+    }
     const auto other = SymbolSet::make({"x"}, {"t"});
     EXPECT_THROW(space.declare_state_function("cI", {{"L", Series::symbol(other, "x")}}), std::invalid_argument);
   }

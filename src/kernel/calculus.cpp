@@ -34,6 +34,11 @@ void PhaseSpace::declare_state_function(std::string_view name,
     if (std::none_of(pairs_.begin(), pairs_.end(), [&](const CanonicalPair& c) { return c.momentum == m; }))
       throw std::invalid_argument("'" + p + "' is not a momentum of a canonical pair");
     require_same_symbols(d, Series(symbols_));
+    // A state function is a function of the momenta, so are its derivatives; the chain
+    // rule of partial_momentum relies on it.
+    if (std::any_of(d.terms().begin(), d.terms().end(), [](const Term& t) { return t.key.trig != 0; }))
+      throw std::invalid_argument("the derivative of state function '" + std::string(name) + "' with respect to '" + p +
+                                  "' depends on the angles");
     sf.derivatives.emplace_back(m, d);
   }
   state_functions_.push_back(std::move(sf));
@@ -115,20 +120,14 @@ Series partial_symbol(const Series& f, std::size_t symbol) {
 }
 
 namespace {
-// A state-function derivative that is a single monomial without trigonometric part (all
-// of (3.3) are): its coefficient and exponents.
+// One term of a state-function derivative (free of the angles, see declare_state_function):
+// its coefficient and exponents. The derivatives (3.3) are sums of such terms: in the circle
+// basis ∂sI/∂M = cI²/(M sI) = (1/sI − sI)/M.
 struct MonomialDerivative {
   std::size_t symbol;
   Rational coef;
   Digits exponents;
 };
-
-bool as_monomial(const Series& d, Rational& coef, Digits& exponents) {
-  if (d.size() != 1 || d.terms()[0].key.trig != 0) return false;
-  coef = d.terms()[0].coef;
-  exponents = detail::unpack_monomial(d.terms()[0].key);
-  return true;
-}
 }  // namespace
 
 namespace {
@@ -141,23 +140,21 @@ struct IntegerOverflow {};
 class IntegerBuilder {
  public:
   IntegerBuilder(const SymbolSetPtr& symbols, std::size_t expected) : symbols_(symbols), map_(expected) {}
-  void add(const Digits& exponents, std::int64_t argument, bool is_sin, int128 coef) {
-    std::int64_t trig;
-    bool negate;
-    if (coef == 0 || !detail::canonical_trig(argument, is_sin, trig, negate)) return;
-    if (negate) coef = -coef;
-    const auto& circles = symbols_->circle_pairs();
+  // A key with a canonical trigonometric word and a monomial of digits d, maybe unreduced.
+  void add(const Key& key, const Digits& d, int128 coef) {
+    if (coef == 0) return;
     auto accumulate = [&](int128& acc, int128 c) {
       if (__builtin_add_overflow(acc, c, &acc)) throw IntegerOverflow{};
     };
-    if (detail::is_reduced(exponents, circles)) {
-      accumulate(map_[Key{detail::pack_monomial(exponents), trig}], coef);
+    const auto& circles = symbols_->circle_pairs();
+    if (detail::is_reduced(d, circles)) {
+      accumulate(map_[key], coef);
       return;
     }
-    detail::reduce_circles(exponents, circles, 0, 1, [&](const Digits& d, std::int64_t f) {
+    detail::reduce_circles(key, d, circles, 0, 1, [&](const Key& k, std::int64_t f) {
       int128 c;
       if (__builtin_mul_overflow(coef, static_cast<int128>(f), &c)) throw IntegerOverflow{};
-      accumulate(map_[Key{detail::pack_monomial(d), trig}], c);
+      accumulate(map_[k], c);
     });
   }
   Series finish(int128 D) {
@@ -182,37 +179,49 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   // ∂f/∂p = (explicit ∂f/∂p) + Σ_s ∂f/∂s · ∂s/∂p over the state functions s.
   const std::size_t n = f.symbols()->symbol_count();
   std::vector<MonomialDerivative> monomial;
-  std::vector<std::pair<std::size_t, const Series*>> general;
   for (std::size_t s = 0; s < n; ++s) {
     if (s == momentum) continue;
-    if (const Series* d = space.state_derivative(s, momentum)) {
-      MonomialDerivative m{s, Rational(0), {}};
-      if (as_monomial(*d, m.coef, m.exponents))
-        monomial.push_back(std::move(m));
-      else
-        general.emplace_back(s, d);
-    }
+    if (const Series* d = space.state_derivative(s, momentum))
+      for (const auto& t : d->terms()) monomial.push_back({s, t.coef, detail::unpack_monomial(t.key)});
   }
-  // The explicit part and the monomial chain terms in one pass: each term of f gives at
-  // most one term per state function, by shifting exponents.
-  auto shifted = [&](Digits d, std::size_t symbol, const Digits* extra) {
-    d[symbol] -= 1;
-    if (extra)
-      for (std::size_t i = 0; i < n; ++i) d[i] += (*extra)[i];
-    for (std::size_t i = 0; i < n; ++i)
-      if (d[i] > kDigitMax || d[i] < -kDigitMax)
-        throw std::overflow_error("exponent of '" + f.symbols()->symbols()[i] + "' would leave [-127, 127]");
-    return d;
+  // The explicit part and the monomial chain terms in one pass: each term of f gives one
+  // term per term of each state derivative, its key moved by a fixed shift of the packed
+  // digits (the trigonometric word is unchanged, hence canonical).
+  struct Chain {
+    std::size_t symbol;             // differentiated: the momentum or a state function
+    Rational coef;                  // of the state derivative's term (1 for the momentum)
+    std::vector<std::pair<std::size_t, int>> moves;  // (digit, change) of the exponents
+    std::array<std::int64_t, kMonomialWords> shift;  // the same on the packed key
   };
-  const Rational one(1);
-  // add(digits, key, term index, c, e): the term's coefficient times c·e.
+  std::vector<Chain> chains;
+  auto add_chain = [&](std::size_t symbol, const Rational& coef, Digits change) {
+    change[symbol] -= 1;
+    Chain c{symbol, coef, {}, {}};
+    for (std::size_t i = 0; i < n; ++i)
+      if (change[i] != 0) c.moves.push_back({i, change[i]});
+    c.shift = detail::pack_monomial(change);
+    chains.push_back(std::move(c));
+  };
+  add_chain(momentum, Rational(1), Digits{});
+  for (const auto& m : monomial) add_chain(m.symbol, m.coef, m.exponents);
+  // add(key, digits, term index, c, e): the term's coefficient times c·e.
   auto chain = [&](auto&& add) {
     for (std::size_t i = 0; i < f.size(); ++i) {
       const Term& t = f.terms()[i];
       const Digits d = detail::unpack_monomial(t.key);
-      if (d[momentum] != 0) add(shifted(d, momentum, nullptr), t.key, i, one, d[momentum]);
-      for (const auto& m : monomial)
-        if (d[m.symbol] != 0) add(shifted(d, m.symbol, &m.exponents), t.key, i, m.coef, d[m.symbol]);
+      for (const auto& c : chains) {
+        const int e = d[c.symbol];
+        if (e == 0) continue;
+        Digits moved = d;
+        for (const auto& [digit, change] : c.moves) {
+          moved[digit] += change;
+          if (moved[digit] > kDigitMax || moved[digit] < -kDigitMax)
+            throw std::overflow_error("exponent of '" + f.symbols()->symbols()[digit] + "' would leave [-127, 127]");
+        }
+        Key k = t.key;
+        for (std::size_t w = 0; w < kMonomialWords; ++w) k.mono[w] += c.shift[w];
+        add(k, moved, i, c.coef, e);
+      }
     }
   };
   Series result(f.symbols());
@@ -221,11 +230,11 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   auto in_integers = [&](const auto& nums, int128 D) {
     try {
       IntegerBuilder b(f.symbols(), 2 * f.size());
-      chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {
+      chain([&](const Key& k, const Digits& d, std::size_t i, const Rational& c, int e) {
         int128 v;
         if (__builtin_mul_overflow(static_cast<int128>(nums[i]), static_cast<int128>(c.small_num()) * e, &v))
           throw IntegerOverflow{};
-        b.add(d, k.argument(), k.is_sin(), v);
+        b.add(k, d, v);
       });
       result = b.finish(D);
       return true;
@@ -234,7 +243,7 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
     }
   };
   bool done = false;
-  if (std::all_of(monomial.begin(), monomial.end(), [](const MonomialDerivative& m) { return m.coef.is_integer() && m.coef.is_small(); })) {
+  if (std::all_of(chains.begin(), chains.end(), [](const Chain& c) { return c.coef.is_integer() && c.coef.is_small(); })) {
     std::vector<std::int64_t> nums;
     std::int64_t D;
     if (detail::integer_numerators(f, nums, D)) done = in_integers(nums, D);
@@ -244,20 +253,12 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   }
   if (!done) {
     detail::SeriesBuilder b(f.symbols(), 2 * f.size());
-    chain([&](const Digits& d, const Key& k, std::size_t i, const Rational& c, int e) {
-      b.add(d, k.argument(), k.is_sin(), f.terms()[i].coef * c * Rational(e));
+    chain([&](const Key& k, const Digits& d, std::size_t i, const Rational& c, int e) {
+      b.add_unreduced(k, d, f.terms()[i].coef * c * Rational(e));
     });
     result = b.finish();
   }
-  if (general.empty()) return result;
-  std::vector<Series> partials;
-  partials.reserve(general.size());
-  std::vector<ProductTerm> products;
-  for (const auto& [s, d] : general) {
-    partials.push_back(partial_symbol(f, s));
-    products.push_back({&partials.back(), d, Rational(1)});
-  }
-  return result + sum_of_products(products);
+  return result;
 }
 
 Series poisson_bracket(const Series& f, const Series& g, const PhaseSpace& space) {

@@ -211,6 +211,33 @@ void reduce_circles(const Digits& d, const std::vector<CirclePair>& circles, std
   });
 }
 
+// The digit `symbol` of a packed key moved by delta (the packing is linear in the digits;
+// the caller keeps the digit in range).
+inline void shift_digit(Key& k, std::size_t symbol, int delta) {
+  k.mono[symbol / kDigitsPerWord] += delta * digit_weight(symbol % kDigitsPerWord);
+}
+
+// The same reduction on a packed key whose digits are d (only the circle pairs' are read),
+// calling emit(key, integer factor): the basis keys are the key with its circle digits
+// moved, without repacking the monomial.
+template <class Emit>
+void reduce_circles(const Key& key, const Digits& d, const std::vector<CirclePair>& circles, std::size_t from,
+                    std::int64_t factor, Emit&& emit) {
+  if (from == circles.size()) {
+    emit(key, factor);
+    return;
+  }
+  const CirclePair p = circles[from];
+  const int a0 = d[p.cos_index], k0 = d[p.sin_index];
+  reduce_circle_pair(a0, k0, factor, [&](int a, int k, std::int64_t f) {
+    if (a > kDigitMax) throw std::overflow_error("exponent of a circle cosine would leave [-127, 127]");
+    Key r = key;
+    shift_digit(r, p.cos_index, a - a0);
+    shift_digit(r, p.sin_index, k - k0);
+    reduce_circles(r, d, circles, from + 1, f, emit);
+  });
+}
+
 // The canonical trigonometric word of ±argument: cos(−x) = cos x, sin(−x) = −sin x, and
 // sin 0 = 0. Returns false for a vanishing term; sets `negate` when the sign flips.
 inline bool canonical_trig(std::int64_t argument, bool is_sin, std::int64_t& trig, bool& negate) {
@@ -230,6 +257,8 @@ class SeriesBuilder {
   // multipliers: packed trig argument of any sign.
   void add(const Digits& exponents, std::int64_t argument, bool is_sin, const Rational& coef);
   void add_canonical(const Key& key, const Rational& coef) { map_[key] += coef; }
+  // A key with a canonical trigonometric word and a monomial of digits d, maybe unreduced.
+  void add_unreduced(const Key& key, const Digits& d, const Rational& coef);
   Series finish();
 
  private:

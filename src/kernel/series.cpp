@@ -56,6 +56,16 @@ void SeriesBuilder::add(const Digits& exponents, std::int64_t argument, bool is_
   });
 }
 
+void SeriesBuilder::add_unreduced(const Key& key, const Digits& d, const Rational& coef) {
+  if (coef.is_zero()) return;
+  const auto& circles = symbols_->circle_pairs();
+  if (is_reduced(d, circles)) {
+    map_[key] += coef;
+    return;
+  }
+  reduce_circles(key, d, circles, 0, 1, [&](const Key& k, std::int64_t f) { map_[k] += coef * Rational(f); });
+}
+
 Series SeriesBuilder::finish() {
   std::vector<Term> terms;
   terms.reserve(map_.size());

@@ -30,9 +30,10 @@ class PhaseSpace {
   PhaseSpace(SymbolSetPtr symbols, const std::vector<std::pair<std::string, std::string>>& pairs);
 
   // Declares `symbol` a function of the momenta with ∂symbol/∂momentum = derivative for
-  // each listed momentum (the others are zero). For a circle pair (c, s) both must be
-  // declared, and c ∂c/∂p + s ∂s/∂p = 0 (the derivative of c² + s² = 1) is checked
-  // exactly once both are known: std::invalid_argument if it fails.
+  // each listed momentum (the others are zero); a derivative that depends on the angles is
+  // std::invalid_argument. For a circle pair (c, s) both must be declared, and
+  // c ∂c/∂p + s ∂s/∂p = 0 (the derivative of c² + s² = 1) is checked exactly once both are
+  // known: std::invalid_argument if it fails.
   void declare_state_function(std::string_view symbol, const std::vector<std::pair<std::string, Series>>& derivatives);
 
   const SymbolSetPtr& symbols() const noexcept { return symbols_; }

@@ -39,7 +39,7 @@ NormalForm deprit_normal_form(const std::vector<Series>& H, const PhaseSpace& sp
   const bool quick_check = angle_free && drives;
   auto consistent = [&](const Series& W, const Series& L0W) {
     if (quick_check && std::all_of(coupled.begin(), coupled.end(),
-                                   [&](std::size_t q) { return partial_angle(W, q).is_zero(); }))
+                                   [&](std::size_t q) { return !depends_on_angle(W, q); }))
       return true;
     return poisson_bracket(H0, W, space) == L0W;
   };

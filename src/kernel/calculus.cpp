@@ -354,6 +354,11 @@ Series average_over(const Series& f, std::size_t angle) {
   return Series::from_canonical(f.symbols(), std::move(kept));
 }
 
+bool depends_on_angle(const Series& f, std::size_t angle) {
+  if (angle >= f.symbols()->angle_count()) throw std::invalid_argument("depends_on_angle: angle index out of range");
+  return std::any_of(f.terms().begin(), f.terms().end(), [&](const Term& t) { return t.key.multiplier(angle) != 0; });
+}
+
 Series periodic_part(const Series& f, std::size_t angle) {
   if (angle >= f.symbols()->angle_count()) throw std::invalid_argument("periodic_part: angle index out of range");
   std::vector<Term> kept;

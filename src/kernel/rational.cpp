@@ -46,6 +46,12 @@ i128 gcd128(i128 a, i128 b) {
   return a;
 }
 
+mpq_class small_mpq(std::int64_t n, std::int64_t d) {  // already in lowest terms, d > 0
+  mpq_class q;
+  mpq_set_si(q.get_mpq_t(), n, static_cast<unsigned long>(d));
+  return q;
+}
+
 mpz_class to_mpz(i128 v) {
   bool neg = v < 0;
   uint128 u = neg ? static_cast<uint128>(-(v + 1)) + 1u
@@ -181,11 +187,15 @@ std::string Rational::to_string() const {
 
 Rational Rational::operator-() const {
   Rational r(*this);
-  if (r.big_)
-    mpq_neg(r.big_->get_mpq_t(), r.big_->get_mpq_t());
-  else
-    r.num_ = -r.num_;
+  r.negate();
   return r;
+}
+
+void Rational::negate() noexcept {
+  if (big_)
+    mpq_neg(big_->get_mpq_t(), big_->get_mpq_t());
+  else
+    num_ = -num_;  // never INT64_MIN: small values exclude it
 }
 
 Rational& Rational::operator+=(const Rational& o) {
@@ -198,11 +208,41 @@ Rational& Rational::operator+=(const Rational& o) {
     }
     return *this;
   }
-  set_from_mpq(to_mpq() + o.to_mpq());
+  add_big(o, +1);
   return *this;
 }
 
-Rational& Rational::operator-=(const Rational& o) { return *this += -o; }
+Rational& Rational::operator-=(const Rational& o) {
+  if (!big_ && !o.big_) return *this += -o;
+  add_big(o, -1);
+  return *this;
+}
+
+// this ± o with a GMP-held operand, in place in this one's mpq when it has one.
+void Rational::add_big(const Rational& o, int sign) {
+  if (!big_) {
+    Rational sum = o;
+    if (sign < 0) sum.negate();
+    mpq_add(sum.big_->get_mpq_t(), sum.big_->get_mpq_t(), small_mpq(num_, den_).get_mpq_t());
+    *this = std::move(sum);
+  } else if (o.big_) {
+    (sign > 0 ? mpq_add : mpq_sub)(big_->get_mpq_t(), big_->get_mpq_t(), o.big_->get_mpq_t());
+  } else {
+    (sign > 0 ? mpq_add : mpq_sub)(big_->get_mpq_t(), big_->get_mpq_t(), small_mpq(o.num_, o.den_).get_mpq_t());
+  }
+  shrink();
+}
+
+// Back to the machine words when the GMP-held value fits them.
+void Rational::shrink() noexcept {
+  mpz_srcptr n = mpq_numref(big_->get_mpq_t()), d = mpq_denref(big_->get_mpq_t());
+  if (mpz_fits_slong_p(n) && mpz_fits_slong_p(d) && mpz_get_si(n) != std::numeric_limits<long>::min()) {
+    num_ = mpz_get_si(n);
+    den_ = mpz_get_si(d);
+    delete big_;
+    big_ = nullptr;
+  }
+}
 
 Rational& Rational::operator*=(const Rational& o) {
   if (!big_ && !o.big_) {
@@ -228,12 +268,7 @@ Rational& Rational::operator*=(const Rational& o) {
     if (o.num_ < 0) mpz_neg(n, n);
     if (g1 > 1) mpz_divexact_ui(d, d, g1);
     mpz_mul_ui(d, d, od / g2);
-    if (mpz_fits_slong_p(n) && mpz_fits_slong_p(d) && mpz_get_si(n) != std::numeric_limits<long>::min()) {
-      num_ = mpz_get_si(n);
-      den_ = mpz_get_si(d);
-      delete big_;
-      big_ = nullptr;
-    }
+    shrink();
     return *this;
   }
   set_from_mpq(to_mpq() * o.to_mpq());

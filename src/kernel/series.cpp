@@ -165,19 +165,26 @@ Series Series::operator-() const {
 
 namespace {
 // Merge of two sorted canonical term lists; sign = +1 or -1 for the second.
-std::vector<Term> merge(const std::vector<Term>& a, const std::vector<Term>& b, int sign) {
+// a ± b, taking a's terms: most coefficients are copied from one side only, and a copy of a
+// GMP-held one is an allocation.
+std::vector<Term> merge(std::vector<Term>&& a, const std::vector<Term>& b, int sign) {
   std::vector<Term> out;
   out.reserve(a.size() + b.size());
   std::size_t i = 0, j = 0;
   while (i < a.size() || j < b.size()) {
     if (j == b.size() || (i < a.size() && a[i].key < b[j].key)) {
-      out.push_back(a[i++]);
+      out.push_back(std::move(a[i++]));
     } else if (i == a.size() || b[j].key < a[i].key) {
-      out.push_back({b[j].key, sign > 0 ? b[j].coef : -b[j].coef});
+      out.push_back(b[j]);
+      if (sign < 0) out.back().coef.negate();
       ++j;
     } else {
-      Rational c = sign > 0 ? a[i].coef + b[j].coef : a[i].coef - b[j].coef;
-      if (!c.is_zero()) out.push_back({a[i].key, std::move(c)});
+      Rational& c = a[i].coef;
+      if (sign > 0)
+        c += b[j].coef;
+      else
+        c -= b[j].coef;
+      if (!c.is_zero()) out.push_back(std::move(a[i]));
       ++i;
       ++j;
     }
@@ -188,13 +195,13 @@ std::vector<Term> merge(const std::vector<Term>& a, const std::vector<Term>& b, 
 
 Series& Series::operator+=(const Series& other) {
   require_same_symbols(*this, other);
-  terms_ = merge(terms_, other.terms_, +1);
+  terms_ = merge(std::move(terms_), other.terms_, +1);
   return *this;
 }
 
 Series& Series::operator-=(const Series& other) {
   require_same_symbols(*this, other);
-  terms_ = merge(terms_, other.terms_, -1);
+  terms_ = merge(std::move(terms_), other.terms_, -1);
   return *this;
 }
 
@@ -207,7 +214,7 @@ Series& Series::operator*=(const Rational& factor) {
   }
   if (factor.is_one()) return *this;
   if (factor == Rational(-1)) {
-    for (auto& t : terms_) t.coef = -t.coef;
+    for (auto& t : terms_) t.coef.negate();
     return *this;
   }
   for (auto& t : terms_) t.coef *= factor;

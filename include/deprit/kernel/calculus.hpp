@@ -97,6 +97,9 @@ Series bracket_sum(std::span<const BracketTerm> terms, const PhaseSpace& space);
 
 // The average over one angle: the terms free of it.
 Series average_over(const Series& f, std::size_t angle);
+// Whether some term of f has the angle in its argument (∂f/∂angle ≠ 0), without forming
+// the derivative.
+bool depends_on_angle(const Series& f, std::size_t angle);
 // f minus its average over the angle.
 Series periodic_part(const Series& f, std::size_t angle);
 // The antiderivative over one angle of a series with zero average over it, itself with

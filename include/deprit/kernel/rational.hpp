@@ -68,6 +68,7 @@ class Rational {
   std::string to_string() const;  // "p" or "p/q", lowest terms
 
   Rational operator-() const;
+  void negate() noexcept;  // in place: no allocation
   Rational& operator+=(const Rational& o);
   Rational& operator-=(const Rational& o);
   Rational& operator*=(const Rational& o);
@@ -84,6 +85,8 @@ class Rational {
   // Builds from a (possibly unnormalised) 128-bit fraction, d != 0.
   static Rational from_wide(int128 n, int128 d);
   void set_from_mpq(mpq_class q);
+  void add_big(const Rational& o, int sign);
+  void shrink() noexcept;
 
   std::int64_t num_ = 0;
   std::int64_t den_ = 1;

@@ -387,9 +387,10 @@ struct UncheckedWideMac {
 };
 
 // 128-bit accumulation for sums known not to overflow (see accumulate_grouped).
+template <class Num>
 struct UncheckedInt128Mac {
   using A = int128;
-  using B = int128;
+  using B = Num;
   static const A& prepare_a(const A& a) { return a; }
   static const B& prepare_b(const B& b) { return b; }
   static void mac(int128& acc, const A& a, const B& b) { acc += a * b; }
@@ -775,7 +776,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
   if constexpr (std::is_same_v<Tier, Int256Tier>) {
     // The 256-bit accumulations cannot overflow when every |a_i·scale|·|b_j|, times the
     // number of pairs, is below 2^255: then the limbs are multiplied without any check.
-    // (In 64 and 128 bits the checked operations cost no more, measured.)
+    // (In 64 bits the checked operations cost no more, measured.)
     const auto [bits_a, bits_b, bits_pair] = operand_bits(products);
     if (bits_pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 255 && bits_b <= 128) {
       const bool narrow_b = bits_b <= 64;
@@ -788,9 +789,10 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     } else {
       run(CheckedMac<Tier>{});
     }
-  } else if constexpr (std::is_same_v<Tier, Int128WideTier>) {
+  } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {
+    // A checked 128-bit product is a library call (__muloti4): by the same bound it is not needed.
     if (operand_bits(products).pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
-      run(UncheckedInt128Mac{});
+      run(UncheckedInt128Mac<Num>{});
     else
       run(CheckedMac<Tier>{});
   } else {

@@ -250,9 +250,15 @@ Rational& Rational::operator*=(const Rational& o) {
     std::int64_t g1 = std::gcd(num_, o.den_), g2 = std::gcd(o.num_, den_);
     if (g1 == 0) g1 = 1;
     if (g2 == 0) g2 = 1;
-    i128 n = static_cast<i128>(num_ / g1) * (o.num_ / g2);
-    i128 d = static_cast<i128>(den_ / g2) * (o.den_ / g1);
-    *this = from_wide(n, d);
+    // Cross-cancelled factors of coprime pairs: the product is in lowest terms already.
+    const i128 n = static_cast<i128>(num_ / g1) * (o.num_ / g2);
+    const i128 d = static_cast<i128>(den_ / g2) * (o.den_ / g1);
+    if (fits(n) && fits(d)) {
+      num_ = static_cast<std::int64_t>(n);
+      den_ = n == 0 ? 1 : static_cast<std::int64_t>(d);
+    } else {
+      *this = from_wide(n, d);
+    }
     return *this;
   }
   if (big_ && !o.big_) {

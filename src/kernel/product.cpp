@@ -301,6 +301,27 @@ struct Int256Tier {
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(to_mpz(v), to_mpz(d))); }
 };
 
+// Zero, keeping the storage: an mpz keeps its limbs (assigning a fresh value would free them
+// and the next multiply-add allocate them again).
+template <class Acc>
+void clear(Acc& x) {
+  x = Acc{};
+}
+void clear(mpz_class& x) { mpz_set_ui(x.get_mpz_t(), 0); }
+
+// acc += f·x for an integer factor of the circle reduction (mostly ±1): no GMP temporary.
+template <class Tier>
+void add_multiple(typename Tier::Acc& acc, const typename Tier::Acc& x, std::int64_t f) {
+  if (f == 1 || f == -1) {
+    Tier::add(acc, x, static_cast<int>(f));
+  } else if constexpr (std::is_same_v<Tier, BigTier>) {
+    const auto m = static_cast<unsigned long>(f < 0 ? -f : f);  // |f| < 2^63: a binomial coefficient
+    (f > 0 ? mpz_addmul_ui : mpz_submul_ui)(acc.get_mpz_t(), x.get_mpz_t(), m);
+  } else {
+    Tier::addmul(acc, x, typename Tier::Num(f), +1);
+  }
+}
+
 // Multiply-accumulate policies of the grouped product: operands prepared once per row or
 // column, then acc += a·b per pair (into the product of two groups; its sign is applied when
 // it is added to a row, by add(acc, x, ±1)).
@@ -490,7 +511,7 @@ void accumulate_flat(const std::vector<IntegerProduct<Tier>>& products, std::siz
       [&](std::size_t t, std::size_t first, std::size_t last) {
         accumulate_rows(products, first, last, t == 0 ? raw : maps[t - 1]);
       });
-  for (auto& m : maps) m.for_each([&](const Key& k, Acc& v) { Tier::addmul(raw[k], v, typename Tier::Num(1), +1); });
+  for (auto& m : maps) m.for_each([&](const Key& k, Acc& v) { Tier::add(raw[k], v, +1); });
 }
 
 // The grouped form (after the recursive sparse-dense representation of TRIP): the terms of
@@ -759,7 +780,8 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             for (std::size_t h = 0; h < B.groups(); ++h) {
               const int a_lo = A.lo[g], b_lo = B.lo[h];
               const std::size_t w = static_cast<std::size_t>(A.hi[g] - a_lo + B.hi[h] - b_lo) + 1;
-              product.assign(w, Acc{});
+              if (product.size() < w) product.resize(w);
+              for (std::size_t e = 0; e < w; ++e) clear(product[e]);
               for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
                 Acc* r = product.data() + (A.exponent[i] - a_lo);
                 const auto& x = ca[i - A.begin[g]];
@@ -802,7 +824,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     rows[t].for_each([&](const Key& k, Acc* src) {
       Acc* dst = rows[0].row(k);
       for (std::size_t e = 0; e < width; ++e)
-        if (src[e] != 0) Tier::addmul(dst[e], src[e], Num(1), +1);
+        if (src[e] != 0) Tier::add(dst[e], src[e], +1);
     });
   return std::move(rows[0]);
 }
@@ -816,7 +838,6 @@ template <class Tier>
 Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& lo, const InnerSymbol& x,
                                             const std::vector<CirclePair>& circles, std::size_t threads) {
   using Acc = typename Tier::Acc;
-  using Num = typename Tier::Num;
   std::optional<CirclePair> own;  // the inner symbol's pair
   std::vector<CirclePair> others;
   for (const auto& p : circles)
@@ -868,7 +889,7 @@ Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& l
             for (const auto& target : targets) {
               Acc* dst = out.row(target.base);
               for (std::size_t e = 0; e < in.width(); ++e)
-                if (cells[e] != 0) Tier::addmul(dst[e], cells[e], Num(target.factor), +1);
+                if (cells[e] != 0) add_multiple<Tier>(dst[e], cells[e], target.factor);
             }
             continue;
           }
@@ -889,8 +910,8 @@ Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& l
                                          if (cell < out_lo || cell > out_hi || other > kDigitMax) throw out_of_range();
                                          const auto at = static_cast<std::size_t>(cell - out_lo);
                                          for (auto& target : targets)
-                                           Tier::addmul(row_of(target, other)[at], cells[e],
-                                                        Num(detail::checked_product(f, target.factor)), +1);
+                                           add_multiple<Tier>(row_of(target, other)[at], cells[e],
+                                                              detail::checked_product(f, target.factor));
                                        });
           }
         }
@@ -952,7 +973,7 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
       return;
     }
     detail::reduce_circles(d, circles, 0, 1, [&](const Digits& e, std::int64_t f) {
-      Tier::addmul(reduced[Key{detail::pack_monomial(e), k.trig}], v, typename Tier::Num(f), +1);
+      add_multiple<Tier>(reduced[Key{detail::pack_monomial(e), k.trig}], v, f);
     });
   });
   return collect(reduced, ratio);

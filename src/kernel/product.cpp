@@ -340,11 +340,12 @@ int bit_length(uint128 x) {
   if (hi != 0) return 128 - __builtin_clzll(hi);
   return lo != 0 ? 64 - __builtin_clzll(lo) : 0;
 }
+int bits_of(int128 x) { return bit_length(magnitude(x)); }
 template <class V>
 int max_bits(const std::vector<V>& v) {
-  uint128 m = 0;
-  for (const auto& x : v) m = std::max(m, magnitude(x));
-  return bit_length(m);
+  int m = 0;
+  for (const auto& x : v) m = std::max(m, bits_of(x));
+  return m;
 }
 
 // 256-bit accumulation of |a|·|b| (a of XL limbs, b of YL) with the sign applied by adding
@@ -416,6 +417,132 @@ struct UncheckedInt128Mac {
   static const B& prepare_b(const B& b) { return b; }
   static void mac(int128& acc, const A& a, const B& b) { acc += a * b; }
   static void add(int128& acc, const int128& x, int sign) { acc = sign > 0 ? acc + x : acc - x; }
+};
+
+// Beyond 256 bits (orders 15–20: numerators of 130–250 bits over the common denominator,
+// pair products of 260–500 bits), 512-bit two's-complement accumulators and numerators of
+// up to 4 limbs held as magnitude and sign. GMP costs a call and a size dispatch per
+// operation on these 2–4-limb numbers; fixed limbs do not. The operations are checked, as
+// in the 256-bit tier, except the grouped multiply–accumulate under its bound
+// (UncheckedMac512).
+struct Big4 {
+  std::array<std::uint64_t, 4> m{};  // |v|, little-endian
+  bool negative = false;
+  Big4() = default;
+  explicit Big4(std::int64_t v)
+      : m{v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), 0, 0, 0}, negative(v < 0) {}
+};
+struct Wide8 {
+  std::array<std::uint64_t, 8> w{};
+  bool negative() const { return (w[7] >> 63) != 0; }
+  friend bool operator==(const Wide8& a, int zero) {
+    return zero == 0 && std::all_of(a.w.begin(), a.w.end(), [](std::uint64_t x) { return x == 0; });
+  }
+};
+int bits_of(const Big4& v) {
+  for (std::size_t i = 4; i-- > 0;)
+    if (v.m[i] != 0) return static_cast<int>(64 * i) + 64 - __builtin_clzll(v.m[i]);
+  return 0;
+}
+Wide8 negate(const Wide8& a) {
+  Wide8 r;
+  unsigned carry = 1;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const std::uint64_t v = ~a.w[i] + carry;
+    carry = carry && v == 0;
+    r.w[i] = v;
+  }
+  return r;
+}
+// acc ± p (p: 8 limbs, two's complement or a magnitude to subtract), without a check.
+void add_limbs(Wide8& acc, const std::uint64_t* p, bool subtract) {
+  unsigned char c = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const uint128 t = subtract ? static_cast<uint128>(acc.w[i]) - p[i] - c : static_cast<uint128>(acc.w[i]) + p[i] + c;
+    acc.w[i] = static_cast<std::uint64_t>(t);
+    c = static_cast<unsigned char>((t >> 64) != 0);
+  }
+}
+// |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs.
+void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t* y, std::size_t ny, std::uint64_t* r) {
+  for (std::size_t j = 0; j < ny; ++j) {
+    std::uint64_t carry = 0;
+    for (std::size_t i = 0; i < nx; ++i) {
+      const uint128 t = static_cast<uint128>(x[i]) * y[j] + r[i + j] + carry;
+      r[i + j] = static_cast<std::uint64_t>(t);
+      carry = static_cast<std::uint64_t>(t >> 64);
+    }
+    r[nx + j] = carry;
+  }
+}
+mpz_class to_mpz(const Wide8& v) {
+  const Wide8 m = v.negative() ? negate(v) : v;
+  mpz_class r;
+  mpz_import(r.get_mpz_t(), 8, -1, sizeof(std::uint64_t), 0, 0, m.w.data());
+  return v.negative() ? mpz_class(-r) : r;
+}
+
+struct Int512Tier {
+  using Num = Big4;
+  using Acc = Wide8;
+  static Acc mul(const Num& x, const Num& y) {
+    Wide8 p;
+    multiply_limbs(x.m.data(), 4, y.m.data(), 4, p.w.data());
+    if (p.negative()) throw Overflow{};
+    return x.negative != y.negative ? negate(p) : p;
+  }
+  static void addmul(Acc& acc, const Acc& x, const Num& y, int sign) {
+    const Wide8 mx = x.negative() ? negate(x) : x;
+    std::array<std::uint64_t, 12> r{};
+    multiply_limbs(mx.w.data(), 8, y.m.data(), 4, r.data());
+    if (std::any_of(r.begin() + 8, r.end(), [](std::uint64_t v) { return v != 0; }) || (r[7] >> 63) != 0)
+      throw Overflow{};
+    Wide8 p;
+    std::copy(r.begin(), r.begin() + 8, p.w.begin());
+    add(acc, p, (x.negative() != y.negative) != (sign < 0) ? -1 : +1);
+  }
+  static void add(Acc& acc, const Acc& x, int sign) {
+    const Wide8 p = sign > 0 ? x : negate(x);
+    const bool a = acc.negative(), b = p.negative();
+    add_limbs(acc, p.w.data(), false);
+    if (a == b && acc.negative() != a) throw Overflow{};
+  }
+  static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(to_mpz(v), to_mpz(d))); }
+};
+
+// The 512-bit multiply–accumulate for sums known not to overflow (see accumulate_grouped):
+// each operand multiplied by its significant limbs only.
+struct UncheckedMac512 {
+  struct Operand {
+    std::array<std::uint64_t, 4> m;
+    std::size_t limbs;
+    bool negative;
+  };
+  using A = Operand;
+  using B = Operand;
+  static std::size_t significant(const std::array<std::uint64_t, 4>& m) {
+    std::size_t n = 4;
+    while (n > 0 && m[n - 1] == 0) --n;
+    return n;
+  }
+  static A prepare_a(const Wide8& x) {  // |x| < 2^256 by the bound
+    const Wide8 m = x.negative() ? negate(x) : x;
+    A a{{m.w[0], m.w[1], m.w[2], m.w[3]}, 0, x.negative()};
+    a.limbs = significant(a.m);
+    return a;
+  }
+  static B prepare_b(const Big4& y) { return {y.m, significant(y.m), y.negative}; }
+  static void mac(Wide8& acc, const A& a, const B& b) {
+    std::uint64_t p[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    multiply_limbs(a.m.data(), a.limbs, b.m.data(), b.limbs, p);
+    add_limbs(acc, p, a.negative != b.negative);
+  }
+  static void add(Wide8& acc, const Wide8& x, int sign) {
+    if (sign > 0)
+      add_limbs(acc, x.w.data(), false);
+    else
+      add_limbs(acc, x.w.data(), true);
+  }
 };
 
 // One product factor·a·b of a fused sum with integer numerators over a common
@@ -702,7 +829,7 @@ template <class Tier>
 OperandBits operand_bits(const std::vector<IntegerProduct<Tier>>& products) {
   OperandBits bits;
   for (const auto& p : products) {
-    const int a = max_bits(p.na) + bit_length(magnitude(p.scale)), b = max_bits(p.nb);
+    const int a = max_bits(p.na) + bits_of(p.scale), b = max_bits(p.nb);
     bits.a = std::max(bits.a, a);
     bits.b = std::max(bits.b, b);
     bits.pair = std::max(bits.pair, a + b);
@@ -811,6 +938,12 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     } else {
       run(CheckedMac<Tier>{});
     }
+  } else if constexpr (std::is_same_v<Tier, Int512Tier>) {
+    const auto bits = operand_bits(products);
+    if (bits.a <= 256 && bits.b <= 256 && bits.pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 511)
+      run(UncheckedMac512{});
+    else
+      run(CheckedMac<Tier>{});
   } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {
     // A checked 128-bit product is a library call (__muloti4): by the same bound it is not needed.
     if (operand_bits(products).pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
@@ -1179,6 +1312,38 @@ std::optional<std::vector<Term>> accumulate_in_128_bits(const std::vector<Intege
   }
 }
 
+// The big form in 512 bits when every numerator and scale fits in 256 bits and D in 510;
+// nothing otherwise, or if a sum overflows all the same (then GMP).
+std::optional<std::vector<Term>> accumulate_in_512_bits(const std::vector<IntegerProduct<BigTier>>& big,
+                                                        const mpz_class& D, const std::vector<CirclePair>& circles,
+                                                        const std::optional<InnerSymbol>& inner) {
+  auto narrow = [](const mpz_class& z, Big4& v) {
+    if (mpz_sizeinbase(z.get_mpz_t(), 2) > 256) return false;
+    v.m = {};
+    mpz_export(v.m.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, z.get_mpz_t());
+    v.negative = sgn(z) < 0;
+    return true;
+  };
+  if (mpz_sizeinbase(D.get_mpz_t(), 2) > 510) return std::nullopt;
+  Wide8 d;
+  mpz_export(d.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
+  std::vector<IntegerProduct<Int512Tier>> wide;
+  for (const auto& p : big) {
+    IntegerProduct<Int512Tier> q{p.a, p.b, std::vector<Big4>(p.na.size()), std::vector<Big4>(p.nb.size()), {}};
+    if (!narrow(p.scale, q.scale)) return std::nullopt;
+    for (std::size_t i = 0; i < p.na.size(); ++i)
+      if (!narrow(p.na[i], q.na[i])) return std::nullopt;
+    for (std::size_t j = 0; j < p.nb.size(); ++j)
+      if (!narrow(p.nb[j], q.nb[j])) return std::nullopt;
+    wide.push_back(std::move(q));
+  }
+  try {
+    return accumulate<Int512Tier>(wide, d, circles, inner);
+  } catch (const Overflow&) {
+    return std::nullopt;
+  }
+}
+
 std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {
   const auto& circles = symbols.circle_pairs();
   std::size_t pairs = 0;
@@ -1219,6 +1384,7 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet&
       } catch (const Overflow&) {
       }
     }
+    if (auto r = accumulate_in_512_bits(big, D, circles, inner)) return std::move(*r);
     return accumulate<BigTier>(big, D, circles, inner);
   }
 }

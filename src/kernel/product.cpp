@@ -463,6 +463,26 @@ void add_limbs(Wide8& acc, const std::uint64_t* p, bool subtract) {
     c = static_cast<unsigned char>((t >> 64) != 0);
   }
 }
+// acc ± a magnitude of n limbs: the carry or borrow goes on only as far as it reaches.
+void add_magnitude(Wide8& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
+  unsigned char c = 0;
+  std::size_t i = 0;
+  if (!subtract) {
+    for (; i < n; ++i) {
+      const uint128 t = static_cast<uint128>(acc.w[i]) + p[i] + c;
+      acc.w[i] = static_cast<std::uint64_t>(t);
+      c = static_cast<unsigned char>(t >> 64);
+    }
+    for (; c != 0 && i < 8; ++i) c = ++acc.w[i] == 0;
+  } else {
+    for (; i < n; ++i) {
+      const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - c;
+      acc.w[i] = static_cast<std::uint64_t>(t);
+      c = static_cast<unsigned char>((t >> 64) != 0);
+    }
+    for (; c != 0 && i < 8; ++i) c = acc.w[i]-- == 0;
+  }
+}
 // |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs.
 void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t* y, std::size_t ny, std::uint64_t* r) {
   for (std::size_t j = 0; j < ny; ++j) {
@@ -535,7 +555,7 @@ struct UncheckedMac512 {
   static void mac(Wide8& acc, const A& a, const B& b) {
     std::uint64_t p[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     multiply_limbs(a.m.data(), a.limbs, b.m.data(), b.limbs, p);
-    add_limbs(acc, p, a.negative != b.negative);
+    add_magnitude(acc, p, a.limbs + b.limbs, a.negative != b.negative);
   }
   static void add(Wide8& acc, const Wide8& x, int sign) {
     if (sign > 0)

@@ -557,12 +557,37 @@ struct UncheckedMac512 {
     multiply_limbs(a.m.data(), a.limbs, b.m.data(), b.limbs, p);
     add_magnitude(acc, p, a.limbs + b.limbs, a.negative != b.negative);
   }
-  static void add(Wide8& acc, const Wide8& x, int sign) {
-    if (sign > 0)
-      add_limbs(acc, x.w.data(), false);
-    else
-      add_limbs(acc, x.w.data(), true);
+  // acc ± x for a partial sum x of the bound: |x| < 2^(64 limbs − 1), so its limbs from
+  // `limbs` on are its sign extension, and past them only a carry or borrow moves on.
+  void add(Wide8& acc, const Wide8& x, int sign) const {
+    const bool negative = x.negative();
+    unsigned char c = 0;
+    std::size_t i = 0;
+    if (sign > 0) {
+      for (; i < limbs; ++i) {
+        const uint128 t = static_cast<uint128>(acc.w[i]) + x.w[i] + c;
+        acc.w[i] = static_cast<std::uint64_t>(t);
+        c = static_cast<unsigned char>(t >> 64);
+      }
+      if (!negative)  // + 0 + carry
+        for (; c != 0 && i < 8; ++i) c = ++acc.w[i] == 0;
+      else if (c == 0)  // + (2^64 − 1) per limb, no carry in: − 1 with a borrow
+        for (; i < 8; ++i)
+          if (acc.w[i]-- != 0) break;
+    } else {
+      for (; i < limbs; ++i) {
+        const uint128 t = static_cast<uint128>(acc.w[i]) - x.w[i] - c;
+        acc.w[i] = static_cast<std::uint64_t>(t);
+        c = static_cast<unsigned char>((t >> 64) != 0);
+      }
+      if (!negative)  // − 0 − borrow
+        for (; c != 0 && i < 8; ++i) c = acc.w[i]-- == 0;
+      else if (c == 0)  // − (2^64 − 1) per limb, no borrow in: + 1 with a carry
+        for (; i < 8; ++i)
+          if (++acc.w[i] != 0) break;
+    }
   }
+  std::size_t limbs = 8;
 };
 
 // One product factor·a·b of a fused sum with integer numerators over a common
@@ -936,7 +961,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
               }
               pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
                 Acc* row = out.row(k) + base + static_cast<std::size_t>(a_lo + b_lo);
-                for (std::size_t e = 0; e < w; ++e) Mac::add(row[e], product[e], sign);
+                for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], sign);
               });
             }
           }
@@ -960,8 +985,9 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     }
   } else if constexpr (std::is_same_v<Tier, Int512Tier>) {
     const auto bits = operand_bits(products);
-    if (bits.a <= 256 && bits.b <= 256 && bits.pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 511)
-      run(UncheckedMac512{});
+    const int bound = bits.pair + bit_length(static_cast<uint128>(pairs)) + 1;
+    if (bits.a <= 256 && bits.b <= 256 && bound <= 511)
+      run(UncheckedMac512{static_cast<std::size_t>(bound / 64 + 1)});
     else
       run(CheckedMac<Tier>{});
   } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {

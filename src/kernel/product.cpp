@@ -1061,9 +1061,8 @@ Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& l
           const Key& key = in.key(r);
           const Acc* cells = in.at(r);
           targets.clear();
-          detail::reduce_circles(detail::unpack_monomial(key), others, 0, 1, [&](const Digits& e, std::int64_t f) {
-            targets.push_back({Key{detail::pack_monomial(e), key.trig}, f, {}});
-          });
+          detail::reduce_circles(key, detail::unpack_monomial(key), others, 0, 1,
+                                 [&](const Key& base, std::int64_t f) { targets.push_back({base, f, {}}); });
           if (!own) {
             for (const auto& target : targets) {
               Acc* dst = out.row(target.base);
@@ -1151,9 +1150,8 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
       Tier::add(reduced[k], v, +1);
       return;
     }
-    detail::reduce_circles(d, circles, 0, 1, [&](const Digits& e, std::int64_t f) {
-      add_multiple<Tier>(reduced[Key{detail::pack_monomial(e), k.trig}], v, f);
-    });
+    detail::reduce_circles(k, d, circles, 0, 1,
+                           [&](const Key& basis, std::int64_t f) { add_multiple<Tier>(reduced[basis], v, f); });
   });
   return collect(reduced, ratio);
 }

@@ -219,21 +219,27 @@ struct BigTier {
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(v, d)); }
 };
 
-// A 256-bit two's-complement integer, the accumulator between 128-bit integers and GMP:
-// at orders 10–16 the numerators of the series are 70–120 bits, their products too big for
-// 128 bits, and mpz slots (pointers to heap limbs) are several times slower.
-struct Wide {
-  std::array<std::uint64_t, 4> w{};  // little-endian limbs
-  bool negative() const { return (w[3] >> 63) != 0; }
-  friend bool operator==(const Wide& a, int zero) {
-    return zero == 0 && (a.w[0] | a.w[1] | a.w[2] | a.w[3]) == 0;
+// Two's-complement integers of N limbs, the accumulators between 128-bit integers and GMP:
+// 256 bits (Wide) at orders 10–14, where the numerators of the series are 70–126 bits and
+// their products too big for 128 bits; 512 bits beyond (Int512Tier). mpz slots (pointers to
+// heap limbs) are several times slower.
+template <std::size_t N>
+struct Limbs {
+  std::array<std::uint64_t, N> w{};  // little-endian
+  bool negative() const { return (w[N - 1] >> 63) != 0; }
+  friend bool operator==(const Limbs& a, int zero) {
+    std::uint64_t any = 0;
+    for (std::uint64_t x : a.w) any |= x;
+    return zero == 0 && any == 0;
   }
 };
+using Wide = Limbs<4>;
 
-Wide negate(const Wide& a) {
-  Wide r;
+template <std::size_t N>
+Limbs<N> negate(const Limbs<N>& a) {
+  Limbs<N> r;
   unsigned carry = 1;
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < N; ++i) {
     const std::uint64_t v = ~a.w[i] + carry;
     carry = carry && v == 0;
     r.w[i] = v;
@@ -271,10 +277,11 @@ void add_to(Wide& acc, const Wide& p) {
   if (a == b && acc.negative() != a) throw Overflow{};
 }
 
-mpz_class to_mpz(const Wide& v) {
-  const Wide m = v.negative() ? negate(v) : v;
+template <std::size_t N>
+mpz_class to_mpz(const Limbs<N>& v) {
+  const Limbs<N> m = v.negative() ? negate(v) : v;
   mpz_class r;
-  mpz_import(r.get_mpz_t(), 4, -1, sizeof(std::uint64_t), 0, 0, m.w.data());
+  mpz_import(r.get_mpz_t(), N, -1, sizeof(std::uint64_t), 0, 0, m.w.data());
   return v.negative() ? mpz_class(-r) : r;
 }
 
@@ -432,27 +439,11 @@ struct Big4 {
   explicit Big4(std::int64_t v)
       : m{v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), 0, 0, 0}, negative(v < 0) {}
 };
-struct Wide8 {
-  std::array<std::uint64_t, 8> w{};
-  bool negative() const { return (w[7] >> 63) != 0; }
-  friend bool operator==(const Wide8& a, int zero) {
-    return zero == 0 && std::all_of(a.w.begin(), a.w.end(), [](std::uint64_t x) { return x == 0; });
-  }
-};
+using Wide8 = Limbs<8>;
 int bits_of(const Big4& v) {
   for (std::size_t i = 4; i-- > 0;)
     if (v.m[i] != 0) return static_cast<int>(64 * i) + 64 - __builtin_clzll(v.m[i]);
   return 0;
-}
-Wide8 negate(const Wide8& a) {
-  Wide8 r;
-  unsigned carry = 1;
-  for (std::size_t i = 0; i < 8; ++i) {
-    const std::uint64_t v = ~a.w[i] + carry;
-    carry = carry && v == 0;
-    r.w[i] = v;
-  }
-  return r;
 }
 // acc ± p (p: 8 limbs, two's complement or a magnitude to subtract), without a check.
 void add_limbs(Wide8& acc, const std::uint64_t* p, bool subtract) {
@@ -494,12 +485,6 @@ void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t*
     }
     r[nx + j] = carry;
   }
-}
-mpz_class to_mpz(const Wide8& v) {
-  const Wide8 m = v.negative() ? negate(v) : v;
-  mpz_class r;
-  mpz_import(r.get_mpz_t(), 8, -1, sizeof(std::uint64_t), 0, 0, m.w.data());
-  return v.negative() ? mpz_class(-r) : r;
 }
 
 struct Int512Tier {

@@ -447,9 +447,10 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     // overflows, on to 256 bits). 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of
     // a about 2^100, times the factor's 1 to 2^100; of b 1 to 2^60), and one whose bound
     // exceeds 2^255 (checked accumulation, overflowing to 512 bits). Beyond 126-bit numerators
-    // (130–250 bits): 512-bit accumulators, unchecked where the bound allows (grouped),
-    // checked otherwise (the flat pieces); a bound past 2^511 (checked, overflowing to GMP);
-    // numerators past 256 bits (GMP).
+    // (130–250 bits): 384-bit accumulators (bounds of about 290 bits) and 512-bit ones (about
+    // 450 bits), unchecked where the bound allows (grouped), checked otherwise (a numerator
+    // times the factor past 256 bits; the flat pieces); a bound past 2^511 (checked,
+    // overflowing to GMP); numerators past 256 bits (GMP).
     auto big = [](int bits, int offset, int den) { return Rational(mpq_class((mpz_class(1) << bits) + offset, den)); };
     for (const auto& [sa, sb, factor] : {std::tuple{big(80, 3, 5), Rational(1), Rational(1)},
                                          std::tuple{big(80, 3, 5), big(20, 1, 1), Rational(-7, 3)},
@@ -461,6 +462,7 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
                                          std::tuple{big(100, 3, 5), big(60, -1, 1), big(80, 1, 1)},
                                          std::tuple{big(140, 3, 5), big(130, -1, 1), Rational(1)},
                                          std::tuple{big(200, 3, 5), big(150, 1, 1), big(100, 7, 3)},
+                                         std::tuple{big(230, 3, 5), big(200, 1, 1), Rational(1)},
                                          std::tuple{big(250, 3, 5), big(250, -1, 1), Rational(1)},
                                          std::tuple{big(300, 3, 5), big(20, 1, 1), Rational(1)}}) {
       const Series fa = sa * f, gb = sb * g;

@@ -221,8 +221,8 @@ struct BigTier {
 
 // Two's-complement integers of N limbs, the accumulators between 128-bit integers and GMP:
 // 256 bits (Wide) at orders 10–14, where the numerators of the series are 70–126 bits and
-// their products too big for 128 bits; 512 bits beyond (Int512Tier). mpz slots (pointers to
-// heap limbs) are several times slower.
+// their products too big for 128 bits; 384 and 512 bits beyond (LimbTier). mpz slots
+// (pointers to heap limbs) are several times slower.
 template <std::size_t N>
 struct Limbs {
   std::array<std::uint64_t, N> w{};  // little-endian
@@ -427,11 +427,11 @@ struct UncheckedInt128Mac {
 };
 
 // Beyond 256 bits (orders 15–20: numerators of 130–250 bits over the common denominator,
-// pair products of 260–500 bits), 512-bit two's-complement accumulators and numerators of
-// up to 4 limbs held as magnitude and sign. GMP costs a call and a size dispatch per
-// operation on these 2–4-limb numbers; fixed limbs do not. The operations are checked, as
-// in the 256-bit tier, except the grouped multiply–accumulate under its bound
-// (UncheckedMac512).
+// pair products of 260–500 bits), 384- or 512-bit two's-complement accumulators (as wide as
+// the sum's bound needs: fewer limbs to add and to move) and numerators of up to 4 limbs held
+// as magnitude and sign. GMP costs a call and a size dispatch per operation on these
+// 2–4-limb numbers; fixed limbs do not. The operations are checked, as in the 256-bit tier,
+// except the grouped multiply–accumulate under its bound (UncheckedLimbMac).
 struct Big4 {
   std::array<std::uint64_t, 4> m{};  // |v|, little-endian
   bool negative = false;
@@ -439,23 +439,26 @@ struct Big4 {
   explicit Big4(std::int64_t v)
       : m{v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v), 0, 0, 0}, negative(v < 0) {}
 };
-using Wide8 = Limbs<8>;
 int bits_of(const Big4& v) {
   for (std::size_t i = 4; i-- > 0;)
     if (v.m[i] != 0) return static_cast<int>(64 * i) + 64 - __builtin_clzll(v.m[i]);
   return 0;
 }
-// acc ± p (p: 8 limbs, two's complement or a magnitude to subtract), without a check.
-void add_limbs(Wide8& acc, const std::uint64_t* p, bool subtract) {
+// acc ± p (p: N limbs, two's complement or a magnitude to subtract), without a check.
+template <std::size_t N>
+void add_limbs(Limbs<N>& acc, const std::uint64_t* p, bool subtract) {
   unsigned char c = 0;
-  for (std::size_t i = 0; i < 8; ++i) {
+  for (std::size_t i = 0; i < N; ++i) {
     const uint128 t = subtract ? static_cast<uint128>(acc.w[i]) - p[i] - c : static_cast<uint128>(acc.w[i]) + p[i] + c;
     acc.w[i] = static_cast<std::uint64_t>(t);
     c = static_cast<unsigned char>((t >> 64) != 0);
   }
 }
-// acc ± a magnitude of n limbs: the carry or borrow goes on only as far as it reaches.
-void add_magnitude(Wide8& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
+// acc ± a magnitude of n limbs, of which those from N on are zero (it fits): the carry or
+// borrow goes on only as far as it reaches.
+template <std::size_t N>
+void add_magnitude(Limbs<N>& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
+  n = std::min(n, N);
   unsigned char c = 0;
   std::size_t i = 0;
   if (!subtract) {
@@ -464,14 +467,14 @@ void add_magnitude(Wide8& acc, const std::uint64_t* p, std::size_t n, bool subtr
       acc.w[i] = static_cast<std::uint64_t>(t);
       c = static_cast<unsigned char>(t >> 64);
     }
-    for (; c != 0 && i < 8; ++i) c = ++acc.w[i] == 0;
+    for (; c != 0 && i < N; ++i) c = ++acc.w[i] == 0;
   } else {
     for (; i < n; ++i) {
       const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - c;
       acc.w[i] = static_cast<std::uint64_t>(t);
       c = static_cast<unsigned char>((t >> 64) != 0);
     }
-    for (; c != 0 && i < 8; ++i) c = acc.w[i]-- == 0;
+    for (; c != 0 && i < N; ++i) c = acc.w[i]-- == 0;
   }
 }
 // |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs.
@@ -486,38 +489,53 @@ void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t*
     r[nx + j] = carry;
   }
 }
+// The low N limbs of an M-limb magnitude, if it fits in N limbs as a positive
+// two's-complement value.
+template <std::size_t N, std::size_t M>
+bool narrow_limbs(const std::array<std::uint64_t, M>& r, Limbs<N>& p) {
+  if (std::any_of(r.begin() + N, r.end(), [](std::uint64_t v) { return v != 0; }) || (r[N - 1] >> 63) != 0)
+    return false;
+  std::copy(r.begin(), r.begin() + N, p.w.begin());
+  return true;
+}
 
-struct Int512Tier {
+// N = 6 (384 bits) where the sum's bound allows, else 8 (512 bits).
+template <std::size_t N>
+struct LimbTier {
   using Num = Big4;
-  using Acc = Wide8;
+  using Acc = Limbs<N>;
   static Acc mul(const Num& x, const Num& y) {
-    Wide8 p;
-    multiply_limbs(x.m.data(), 4, y.m.data(), 4, p.w.data());
-    if (p.negative()) throw Overflow{};
+    std::array<std::uint64_t, 8> r{};
+    multiply_limbs(x.m.data(), 4, y.m.data(), 4, r.data());
+    Acc p;
+    if (!narrow_limbs(r, p)) throw Overflow{};
     return x.negative != y.negative ? negate(p) : p;
   }
   static void addmul(Acc& acc, const Acc& x, const Num& y, int sign) {
-    const Wide8 mx = x.negative() ? negate(x) : x;
-    std::array<std::uint64_t, 12> r{};
-    multiply_limbs(mx.w.data(), 8, y.m.data(), 4, r.data());
-    if (std::any_of(r.begin() + 8, r.end(), [](std::uint64_t v) { return v != 0; }) || (r[7] >> 63) != 0)
-      throw Overflow{};
-    Wide8 p;
-    std::copy(r.begin(), r.begin() + 8, p.w.begin());
+    const Acc mx = x.negative() ? negate(x) : x;
+    std::array<std::uint64_t, N + 4> r{};
+    multiply_limbs(mx.w.data(), N, y.m.data(), 4, r.data());
+    Acc p;
+    if (!narrow_limbs(r, p)) throw Overflow{};
     add(acc, p, (x.negative() != y.negative) != (sign < 0) ? -1 : +1);
   }
   static void add(Acc& acc, const Acc& x, int sign) {
-    const Wide8 p = sign > 0 ? x : negate(x);
+    const Acc p = sign > 0 ? x : negate(x);
     const bool a = acc.negative(), b = p.negative();
     add_limbs(acc, p.w.data(), false);
     if (a == b && acc.negative() != a) throw Overflow{};
   }
   static Rational ratio(const Acc& v, const Acc& d) { return Rational(mpq_class(to_mpz(v), to_mpz(d))); }
 };
+using Int384Tier = LimbTier<6>;
+using Int512Tier = LimbTier<8>;
+template <class Tier>
+constexpr bool is_limb_tier = std::is_same_v<Tier, Int384Tier> || std::is_same_v<Tier, Int512Tier>;
 
-// The 512-bit multiply–accumulate for sums known not to overflow (see accumulate_grouped):
-// each operand multiplied by its significant limbs only.
-struct UncheckedMac512 {
+// The 384- and 512-bit multiply–accumulate for sums known not to overflow (see
+// accumulate_grouped): each operand multiplied by its significant limbs only.
+template <std::size_t N>
+struct UncheckedLimbMac {
   struct Operand {
     std::array<std::uint64_t, 4> m;
     std::size_t limbs;
@@ -530,21 +548,21 @@ struct UncheckedMac512 {
     while (n > 0 && m[n - 1] == 0) --n;
     return n;
   }
-  static A prepare_a(const Wide8& x) {  // |x| < 2^256 by the bound
-    const Wide8 m = x.negative() ? negate(x) : x;
+  static A prepare_a(const Limbs<N>& x) {  // |x| < 2^256 by the bound
+    const Limbs<N> m = x.negative() ? negate(x) : x;
     A a{{m.w[0], m.w[1], m.w[2], m.w[3]}, 0, x.negative()};
     a.limbs = significant(a.m);
     return a;
   }
   static B prepare_b(const Big4& y) { return {y.m, significant(y.m), y.negative}; }
-  static void mac(Wide8& acc, const A& a, const B& b) {
+  static void mac(Limbs<N>& acc, const A& a, const B& b) {
     std::uint64_t p[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     multiply_limbs(a.m.data(), a.limbs, b.m.data(), b.limbs, p);
     add_magnitude(acc, p, a.limbs + b.limbs, a.negative != b.negative);
   }
   // acc ± x for a partial sum x of the bound: |x| < 2^(64 limbs − 1), so its limbs from
   // `limbs` on are its sign extension, and past them only a carry or borrow moves on.
-  void add(Wide8& acc, const Wide8& x, int sign) const {
+  void add(Limbs<N>& acc, const Limbs<N>& x, int sign) const {
     const bool negative = x.negative();
     unsigned char c = 0;
     std::size_t i = 0;
@@ -555,9 +573,9 @@ struct UncheckedMac512 {
         c = static_cast<unsigned char>(t >> 64);
       }
       if (!negative)  // + 0 + carry
-        for (; c != 0 && i < 8; ++i) c = ++acc.w[i] == 0;
+        for (; c != 0 && i < N; ++i) c = ++acc.w[i] == 0;
       else if (c == 0)  // + (2^64 − 1) per limb, no carry in: − 1 with a borrow
-        for (; i < 8; ++i)
+        for (; i < N; ++i)
           if (acc.w[i]-- != 0) break;
     } else {
       for (; i < limbs; ++i) {
@@ -566,13 +584,13 @@ struct UncheckedMac512 {
         c = static_cast<unsigned char>((t >> 64) != 0);
       }
       if (!negative)  // − 0 − borrow
-        for (; c != 0 && i < 8; ++i) c = acc.w[i]-- == 0;
+        for (; c != 0 && i < N; ++i) c = acc.w[i]-- == 0;
       else if (c == 0)  // − (2^64 − 1) per limb, no borrow in: + 1 with a carry
-        for (; i < 8; ++i)
+        for (; i < N; ++i)
           if (++acc.w[i] != 0) break;
     }
   }
-  std::size_t limbs = 8;
+  std::size_t limbs = N;
 };
 
 // One product factor·a·b of a fused sum with integer numerators over a common
@@ -968,11 +986,12 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     } else {
       run(CheckedMac<Tier>{});
     }
-  } else if constexpr (std::is_same_v<Tier, Int512Tier>) {
+  } else if constexpr (is_limb_tier<Tier>) {
+    constexpr std::size_t N = std::tuple_size_v<decltype(Acc{}.w)>;
     const auto bits = operand_bits(products);
     const int bound = bits.pair + bit_length(static_cast<uint128>(pairs)) + 1;
-    if (bits.a <= 256 && bits.b <= 256 && bound <= 511)
-      run(UncheckedMac512{static_cast<std::size_t>(bound / 64 + 1)});
+    if (bits.a <= 256 && bits.b <= 256 && bound <= static_cast<int>(64 * N) - 1)
+      run(UncheckedLimbMac<N>{std::min(static_cast<std::size_t>(bound / 64 + 1), N)});
     else
       run(CheckedMac<Tier>{});
   } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {
@@ -1341,11 +1360,13 @@ std::optional<std::vector<Term>> accumulate_in_128_bits(const std::vector<Intege
   }
 }
 
-// The big form in 512 bits when every numerator and scale fits in 256 bits and D in 510;
-// nothing otherwise, or if a sum overflows all the same (then GMP).
-std::optional<std::vector<Term>> accumulate_in_512_bits(const std::vector<IntegerProduct<BigTier>>& big,
-                                                        const mpz_class& D, const std::vector<CirclePair>& circles,
-                                                        const std::optional<InnerSymbol>& inner) {
+// The big form in 384 or 512 bits (as the sum's bound allows) when every numerator and
+// scale fits in 256 bits and D in 382 or 510; nothing otherwise, or if a sum overflows all
+// the same (then GMP).
+template <class Tier>
+std::optional<std::vector<Term>> accumulate_in_limbs(const std::vector<IntegerProduct<BigTier>>& big,
+                                                     const mpz_class& D, const std::vector<CirclePair>& circles,
+                                                     const std::optional<InnerSymbol>& inner) {
   auto narrow = [](const mpz_class& z, Big4& v) {
     if (mpz_sizeinbase(z.get_mpz_t(), 2) > 256) return false;
     v.m = {};
@@ -1353,12 +1374,12 @@ std::optional<std::vector<Term>> accumulate_in_512_bits(const std::vector<Intege
     v.negative = sgn(z) < 0;
     return true;
   };
-  if (mpz_sizeinbase(D.get_mpz_t(), 2) > 510) return std::nullopt;
-  Wide8 d;
+  typename Tier::Acc d;
+  if (mpz_sizeinbase(D.get_mpz_t(), 2) > 64 * d.w.size() - 2) return std::nullopt;
   mpz_export(d.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
-  std::vector<IntegerProduct<Int512Tier>> wide;
+  std::vector<IntegerProduct<Tier>> wide;
   for (const auto& p : big) {
-    IntegerProduct<Int512Tier> q{p.a, p.b, std::vector<Big4>(p.na.size()), std::vector<Big4>(p.nb.size()), {}};
+    IntegerProduct<Tier> q{p.a, p.b, std::vector<Big4>(p.na.size()), std::vector<Big4>(p.nb.size()), {}};
     if (!narrow(p.scale, q.scale)) return std::nullopt;
     for (std::size_t i = 0; i < p.na.size(); ++i)
       if (!narrow(p.na[i], q.na[i])) return std::nullopt;
@@ -1367,10 +1388,24 @@ std::optional<std::vector<Term>> accumulate_in_512_bits(const std::vector<Intege
     wide.push_back(std::move(q));
   }
   try {
-    return accumulate<Int512Tier>(wide, d, circles, inner);
+    return accumulate<Tier>(wide, d, circles, inner);
   } catch (const Overflow&) {
     return std::nullopt;
   }
+}
+
+// The bound of the big form's sums (as in accumulate_grouped): bits of the largest pair
+// product plus those of the number of pairs, plus one.
+int big_form_bound(const std::vector<IntegerProduct<BigTier>>& big) {
+  std::size_t pairs = 0, pair = 0;
+  for (const auto& p : big) {
+    std::size_t a = 0, b = 0;
+    for (const auto& x : p.na) a = std::max(a, mpz_sizeinbase(x.get_mpz_t(), 2));
+    for (const auto& x : p.nb) b = std::max(b, mpz_sizeinbase(x.get_mpz_t(), 2));
+    pair = std::max(pair, a + mpz_sizeinbase(p.scale.get_mpz_t(), 2) + b);
+    pairs += p.a->size() * p.b->size();
+  }
+  return static_cast<int>(pair) + bit_length(static_cast<uint128>(pairs)) + 1;
 }
 
 std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {
@@ -1413,7 +1448,9 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet&
       } catch (const Overflow&) {
       }
     }
-    if (auto r = accumulate_in_512_bits(big, D, circles, inner)) return std::move(*r);
+    if (big_form_bound(big) <= 383)
+      if (auto r = accumulate_in_limbs<Int384Tier>(big, D, circles, inner)) return std::move(*r);
+    if (auto r = accumulate_in_limbs<Int512Tier>(big, D, circles, inner)) return std::move(*r);
     return accumulate<BigTier>(big, D, circles, inner);
   }
 }

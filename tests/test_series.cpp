@@ -153,6 +153,16 @@ TEST_F(SeriesTest, AdditiveGroupLaws) {
     acc += b;
     acc -= c;
     ASSERT_EQ(acc, a + b - c);
+    // In place with itself (the sum takes its left operand's terms), with GMP-held
+    // coefficients too.
+    const Rational big(mpq_class((mpz_class(1) << 90) + 1, 7));
+    for (const Series& x : {a, a * big}) {
+      Series twice = x;
+      twice += twice;
+      ASSERT_EQ(twice, x * Rational(2));
+      twice -= twice;
+      ASSERT_TRUE(twice.is_zero());
+    }
   }
   EXPECT_THROW(one / Rational(0), std::domain_error);
 }

@@ -120,17 +120,6 @@ Series partial_symbol(const Series& f, std::size_t symbol) {
 }
 
 namespace {
-// One term of a state-function derivative (free of the angles, see declare_state_function):
-// its coefficient and exponents. The derivatives (3.3) are sums of such terms: in the circle
-// basis ∂sI/∂M = cI²/(M sI) = (1/sI − sI)/M.
-struct MonomialDerivative {
-  std::size_t symbol;
-  Rational coef;
-  Digits exponents;
-};
-}  // namespace
-
-namespace {
 struct IntegerOverflow {};
 
 // The chain rule in integers: f's coefficients as numerators over their common
@@ -178,18 +167,14 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   require_same_symbols(f, Series(space.symbols()));
   // ∂f/∂p = (explicit ∂f/∂p) + Σ_s ∂f/∂s · ∂s/∂p over the state functions s.
   const std::size_t n = f.symbols()->symbol_count();
-  std::vector<MonomialDerivative> monomial;
-  for (std::size_t s = 0; s < n; ++s) {
-    if (s == momentum) continue;
-    if (const Series* d = space.state_derivative(s, momentum))
-      for (const auto& t : d->terms()) monomial.push_back({s, t.coef, detail::unpack_monomial(t.key)});
-  }
-  // The explicit part and the monomial chain terms in one pass: each term of f gives one
-  // term per term of each state derivative, its key moved by a fixed shift of the packed
-  // digits (the trigonometric word is unchanged, hence canonical).
+  // The explicit part and the chain terms in one pass. A state derivative is free of the
+  // angles (declare_state_function), a sum of monomials — those of (3.3) are one or two: in
+  // the circle basis ∂sI/∂M = cI²/(M sI) = (1/sI − sI)/M. Each term of f gives one term per
+  // monomial of each state derivative, its key moved by a fixed shift of the packed digits
+  // (the trigonometric word is unchanged, hence canonical).
   struct Chain {
-    std::size_t symbol;             // differentiated: the momentum or a state function
-    Rational coef;                  // of the state derivative's term (1 for the momentum)
+    std::size_t symbol;                              // differentiated: the momentum or a state function
+    Rational coef;                                   // of the monomial (1 for the momentum)
     std::vector<std::pair<std::size_t, int>> moves;  // (digit, change) of the exponents
     std::array<std::int64_t, kMonomialWords> shift;  // the same on the packed key
   };
@@ -203,7 +188,10 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
     chains.push_back(std::move(c));
   };
   add_chain(momentum, Rational(1), Digits{});
-  for (const auto& m : monomial) add_chain(m.symbol, m.coef, m.exponents);
+  for (std::size_t s = 0; s < n; ++s)
+    if (s != momentum)
+      if (const Series* d = space.state_derivative(s, momentum))
+        for (const auto& t : d->terms()) add_chain(s, t.coef, detail::unpack_monomial(t.key));
   // add(key, digits, term index, c, e): the term's coefficient times c·e.
   auto chain = [&](auto&& add) {
     for (std::size_t i = 0; i < f.size(); ++i) {

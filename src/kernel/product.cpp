@@ -5,13 +5,15 @@
 //   sin a cos b = ½[sin(a+b) + sin(a−b)],   cos a sin b = ½[sin(a+b) − sin(a−b)],
 // with monomials multiplied by adding packed words. The circle reduction is lazy: the
 // products are accumulated with unreduced monomials and each distinct one is reduced
-// once at the end, which is far cheaper than reducing each of the n·m pair products.
+// once at the end (row by row in the grouped form), which is far cheaper than reducing
+// each of the n·m pair products.
 //
 // Integer accumulation (after FLINT's small-value idea, and its fmpq_poly's common
 // denominator): the operands are scaled to integer numerators over one common
 // denominator, so the n·m inner loop is an integer multiply-accumulate — in 64-bit
-// integers, redone in 128-bit and then 256-bit integers when an overflow check fires, and
-// in GMP integers (mpz_addmul) beyond.
+// integers, redone in 128-bit, then 256-bit, then 384- or 512-bit integers when an
+// overflow check fires or the numerators are too wide, and in GMP integers (mpz_addmul)
+// beyond.
 #include <algorithm>
 #include <array>
 #include <numeric>

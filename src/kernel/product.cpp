@@ -350,6 +350,7 @@ int bit_length(uint128 x) {
   return lo != 0 ? 64 - __builtin_clzll(lo) : 0;
 }
 int bits_of(int128 x) { return bit_length(magnitude(x)); }
+int bits_of(const mpz_class& x) { return sgn(x) == 0 ? 0 : static_cast<int>(mpz_sizeinbase(x.get_mpz_t(), 2)); }
 template <class V>
 int max_bits(const std::vector<V>& v) {
   int m = 0;
@@ -1399,15 +1400,9 @@ std::optional<std::vector<Term>> accumulate_in_limbs(const std::vector<IntegerPr
 // The bound of the big form's sums (as in accumulate_grouped): bits of the largest pair
 // product plus those of the number of pairs, plus one.
 int big_form_bound(const std::vector<IntegerProduct<BigTier>>& big) {
-  std::size_t pairs = 0, pair = 0;
-  for (const auto& p : big) {
-    std::size_t a = 0, b = 0;
-    for (const auto& x : p.na) a = std::max(a, mpz_sizeinbase(x.get_mpz_t(), 2));
-    for (const auto& x : p.nb) b = std::max(b, mpz_sizeinbase(x.get_mpz_t(), 2));
-    pair = std::max(pair, a + mpz_sizeinbase(p.scale.get_mpz_t(), 2) + b);
-    pairs += p.a->size() * p.b->size();
-  }
-  return static_cast<int>(pair) + bit_length(static_cast<uint128>(pairs)) + 1;
+  std::size_t pairs = 0;
+  for (const auto& p : big) pairs += p.a->size() * p.b->size();
+  return operand_bits(big).pair + bit_length(static_cast<uint128>(pairs)) + 1;
 }
 
 std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet& symbols) {

@@ -42,6 +42,8 @@ class KeyMap {
     }
   }
   std::size_t size() const noexcept { return size_; }
+  // Starts loading k's first slot, so that a look-up issued a little later finds it cached.
+  void prefetch(const Key& k) const noexcept { __builtin_prefetch(&slots_[KeyHash{}(k) & mask_]); }
   // Room for n keys without growing. (A table larger than its contents costs its page
   // faults when it is first written, so callers size it from a count, not a bound.)
   void reserve(std::size_t n) {

@@ -857,6 +857,7 @@ class Rows {
     return r - 1;
   }
   Acc* row(const Key& outer) { return at(index(outer)); }
+  void prefetch(const Key& outer) const { index_.prefetch(outer); }
   Acc* at(std::size_t r) { return cells_.data() + r * width_; }
   const Key& key(std::size_t r) const { return keys_[r]; }
   template <class F>
@@ -937,6 +938,11 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
           std::vector<typename Mac::B> nb;
           std::vector<typename Mac::A> ca;
           std::vector<Acc> product;  // of one pair of groups, before it goes to its two rows
+          // The rows of a group of a against every group of b, looked up before the products:
+          // the look-ups are then independent of each other and their cache misses overlap.
+          std::vector<Key> keys;
+          std::vector<int> signs;
+          std::vector<std::uint32_t> targets, of_group;  // of_group[h]: b's group h's first target
           std::size_t current = SIZE_MAX;
           for (std::size_t u = first; u < last; ++u) {
             const auto& prod = products[units[u].product];
@@ -955,6 +961,20 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             // The product of two groups is a polynomial in the inner symbol that goes, with a
             // sign, to the rows of both arguments of the product formulas (sum and
             // difference): it is multiplied once and added twice.
+            keys.clear();
+            signs.clear();
+            of_group.resize(B.groups() + 1);
+            for (std::size_t h = 0; h < B.groups(); ++h) {
+              of_group[h] = static_cast<std::uint32_t>(keys.size());
+              pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
+                out.prefetch(k);
+                keys.push_back(k);
+                signs.push_back(sign);
+              });
+            }
+            of_group[B.groups()] = static_cast<std::uint32_t>(keys.size());
+            targets.resize(keys.size());
+            for (std::size_t t = 0; t < keys.size(); ++t) targets[t] = out.index(keys[t]);
             for (std::size_t h = 0; h < B.groups(); ++h) {
               const int a_lo = A.lo[g], b_lo = B.lo[h];
               const std::size_t w = static_cast<std::size_t>(A.hi[g] - a_lo + B.hi[h] - b_lo) + 1;
@@ -965,10 +985,10 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
                 const auto& x = ca[i - A.begin[g]];
                 for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
               }
-              pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
-                Acc* row = out.row(k) + base + static_cast<std::size_t>(a_lo + b_lo);
-                for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], sign);
-              });
+              for (std::size_t t = of_group[h]; t < of_group[h + 1]; ++t) {
+                Acc* row = out.at(targets[t]) + base + static_cast<std::size_t>(a_lo + b_lo);
+                for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], signs[t]);
+              }
             }
           }
         });

@@ -16,6 +16,7 @@
 // beyond.
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -596,6 +597,11 @@ struct UncheckedLimbMac {
   std::size_t limbs = N;
 };
 
+// The integer numerators of one operand's terms, shared by the products it enters (the
+// derivatives of one entry of the triangle enter several).
+template <class Num>
+using Numerators = std::shared_ptr<const std::vector<Num>>;
+
 // One product factor·a·b of a fused sum with integer numerators over a common
 // denominator D of the whole sum: factor·a_i·b_j = scale·na_i·nb_j / D (the ½ of the
 // product-to-sum formulas included).
@@ -603,9 +609,42 @@ template <class Tier>
 struct IntegerProduct {
   const Series* a;
   const Series* b;
-  std::vector<typename Tier::Num> na, nb;
+  Numerators<typename Tier::Num> na, nb;
   typename Tier::Num scale;
 };
+
+// The products in another tier whose numerators are of the same type: they share them.
+template <class To, class From>
+std::vector<IntegerProduct<To>> same_numerators(const std::vector<IntegerProduct<From>>& in) {
+  static_assert(std::is_same_v<typename To::Num, typename From::Num>);
+  std::vector<IntegerProduct<To>> out;
+  for (const auto& p : in) out.push_back({p.a, p.b, p.na, p.nb, p.scale});
+  return out;
+}
+
+// The products in another tier, each distinct operand's numerators converted once by
+// narrow(from, to), which is false when a value does not fit; nothing if one does not.
+template <class To, class From, class Narrow>
+std::optional<std::vector<IntegerProduct<To>>> narrowed(const std::vector<IntegerProduct<From>>& in, Narrow&& narrow) {
+  using ToNum = typename To::Num;
+  std::vector<std::pair<const void*, Numerators<ToNum>>> done;
+  auto convert = [&](const Numerators<typename From::Num>& n) -> Numerators<ToNum> {
+    for (const auto& [from, to] : done)
+      if (from == n.get()) return to;
+    auto v = std::make_shared<std::vector<ToNum>>(n->size());
+    for (std::size_t i = 0; i < n->size(); ++i)
+      if (!narrow((*n)[i], (*v)[i])) return nullptr;
+    done.emplace_back(n.get(), v);
+    return v;
+  };
+  std::vector<IntegerProduct<To>> out;
+  for (const auto& p : in) {
+    IntegerProduct<To> q{p.a, p.b, convert(p.na), convert(p.nb), {}};
+    if (!q.na || !q.nb || !narrow(p.scale, q.scale)) return std::nullopt;
+    out.push_back(std::move(q));
+  }
+  return out;
+}
 
 // Accumulates the pair products of rows [first, last) — a row is one term of some a_k —
 // into `map`.
@@ -625,9 +664,9 @@ void accumulate_rows(const std::vector<IntegerProduct<Tier>>& products, std::siz
       if (row < first) continue;
       if (row >= last) return;
       const Key& ka = ta[i].key;
-      const Acc ca = Tier::mul(prod.na[i], prod.scale);
+      const Acc ca = Tier::mul((*prod.na)[i], prod.scale);
       for (std::size_t j = 0; j < tb.size(); ++j) {
-        const auto& cb = prod.nb[j];
+        const auto& cb = (*prod.nb)[j];
         pair_product(ka, tb[j].key, [&](const Key& k, int sign) { Tier::addmul(map[k], ca, cb, sign); });
       }
     }
@@ -881,7 +920,7 @@ template <class Tier>
 OperandBits operand_bits(const std::vector<IntegerProduct<Tier>>& products) {
   OperandBits bits;
   for (const auto& p : products) {
-    const int a = max_bits(p.na) + bits_of(p.scale), b = max_bits(p.nb);
+    const int a = max_bits(*p.na) + bits_of(p.scale), b = max_bits(*p.nb);
     bits.a = std::max(bits.a, a);
     bits.b = std::max(bits.b, b);
     bits.pair = std::max(bits.pair, a + b);
@@ -951,13 +990,13 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             if (units[u].product != current) {  // b's numerators in group order
               current = units[u].product;
               nb.resize(B.term.size());
-              for (std::size_t k = 0; k < B.term.size(); ++k) nb[k] = Mac::prepare_b(prod.nb[B.term[k]]);
+              for (std::size_t k = 0; k < B.term.size(); ++k) nb[k] = Mac::prepare_b((*prod.nb)[B.term[k]]);
             }
             const std::size_t g = units[u].group;
             const std::size_t base = static_cast<std::size_t>(A.min_exponent + B.min_exponent - lo);
             ca.clear();
             for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i)
-              ca.push_back(Mac::prepare_a(Tier::mul(prod.na[A.term[i]], prod.scale)));
+              ca.push_back(Mac::prepare_a(Tier::mul((*prod.na)[A.term[i]], prod.scale)));
             // The product of two groups is a polynomial in the inner symbol that goes, with a
             // sign, to the rows of both arguments of the product formulas (sum and
             // difference): it is multiplied once and added twice.
@@ -1189,18 +1228,19 @@ std::vector<IntegerProduct<Int64Tier>> small_form(std::span<const ProductTerm> t
   std::vector<IntegerProduct<Int64Tier>> products;
   std::vector<std::int64_t> dens;
   D = 1;
-  struct Numerators {
+  struct Cached {
     const Series* s;
-    std::vector<std::int64_t> n;
+    Numerators<std::int64_t> n;
     std::int64_t D;
   };
-  std::vector<Numerators> cache;  // once per distinct operand
-  auto numerators = [&](const Series* s, std::vector<std::int64_t>& n, std::int64_t& d) {
-    auto it = std::find_if(cache.begin(), cache.end(), [&](const Numerators& c) { return c.s == s; });
+  std::vector<Cached> cache;  // once per distinct operand
+  auto numerators = [&](const Series* s, Numerators<std::int64_t>& n, std::int64_t& d) {
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const Cached& c) { return c.s == s; });
     if (it == cache.end()) {
-      Numerators c{s, {}, 1};
-      if (!integer_numerators(*s, c.n, c.D)) return false;
-      cache.push_back(std::move(c));
+      std::vector<std::int64_t> v;
+      std::int64_t D_s = 1;
+      if (!integer_numerators(*s, v, D_s)) return false;
+      cache.push_back({s, std::make_shared<const std::vector<std::int64_t>>(std::move(v)), D_s});
       it = cache.end() - 1;
     }
     n = it->n;
@@ -1227,16 +1267,17 @@ std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms
   std::vector<IntegerProduct<BigTier>> products;
   std::vector<mpz_class> dens;
   D = 1;
-  struct Numerators {
+  struct Cached {
     const Series* s;
     std::vector<mpz_class> n;
     mpz_class D;
+    Numerators<mpz_class> shared;
   };
-  std::vector<Numerators> cache;  // once per distinct operand
-  auto numerators = [&](const Series* s, std::vector<mpz_class>& nums) -> const mpz_class& {
-    auto it = std::find_if(cache.begin(), cache.end(), [&](const Numerators& c) { return c.s == s; });
+  std::vector<Cached> cache;  // once per distinct operand
+  auto numerators = [&](const Series* s, Numerators<mpz_class>& nums) -> const mpz_class& {
+    auto it = std::find_if(cache.begin(), cache.end(), [&](const Cached& c) { return c.s == s; });
     if (it == cache.end()) {
-      Numerators c{s, {}, 1};
+      Cached c{s, {}, 1, nullptr};
       mpz_class last = 1;
       for (const auto& t : s->terms()) {
         mpz_class den = t.coef.denominator();
@@ -1254,10 +1295,11 @@ std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms
         }
         c.n.push_back(t.coef.numerator() * quotient);
       }
+      c.shared = std::make_shared<const std::vector<mpz_class>>(std::move(c.n));
       cache.push_back(std::move(c));
       it = cache.end() - 1;
     }
-    nums = it->n;
+    nums = it->shared;
     return it->D;
   };
   for (const auto& t : terms) {
@@ -1283,11 +1325,11 @@ int pair_product_bits(const std::vector<IntegerProduct<Int64Tier>>& products) {
     return m;
   };
   for (const auto& p : products) {
-    const i128 ca = static_cast<i128>(max_abs(p.na)) * (p.scale < 0 ? -p.scale : p.scale);
+    const i128 ca = static_cast<i128>(max_abs(*p.na)) * (p.scale < 0 ? -p.scale : p.scale);
     std::int64_t narrow;
     i128 wide;
-    if (__builtin_mul_overflow(ca, static_cast<i128>(max_abs(p.nb)), &wide)) return 256;
-    if (ca > INT64_MAX || __builtin_mul_overflow(static_cast<std::int64_t>(ca), max_abs(p.nb), &narrow)) bits = 128;
+    if (__builtin_mul_overflow(ca, static_cast<i128>(max_abs(*p.nb)), &wide)) return 256;
+    if (ca > INT64_MAX || __builtin_mul_overflow(static_cast<std::int64_t>(ca), max_abs(*p.nb), &narrow)) bits = 128;
   }
   return bits;
 }
@@ -1306,15 +1348,9 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
   };
   if (mpz_sizeinbase(D.get_mpz_t(), 2) > 254) return false;
   mpz_export(wide_D.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
-  for (const auto& p : big) {
-    IntegerProduct<Int256Tier> q{p.a, p.b, std::vector<int128>(p.na.size()), std::vector<int128>(p.nb.size()), 0};
-    if (!narrow(p.scale, q.scale)) return false;
-    for (std::size_t i = 0; i < p.na.size(); ++i)
-      if (!narrow(p.na[i], q.na[i])) return false;
-    for (std::size_t j = 0; j < p.nb.size(); ++j)
-      if (!narrow(p.nb[j], q.nb[j])) return false;
-    out.push_back(std::move(q));
-  }
+  auto products = narrowed<Int256Tier>(big, narrow);
+  if (!products) return false;
+  out = std::move(*products);
   return true;
 }
 
@@ -1324,18 +1360,18 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
 // False if a numerator or scale needs more than 126 bits, or D more than 254.
 bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerProduct<Int256Tier>>& out, Wide& wide_D) {
   if (!std::all_of(terms.begin(), terms.end(), [](const ProductTerm& t) { return t.factor.is_small(); })) return false;
-  struct Numerators {
-    std::vector<int128> n;
+  struct Cached {
+    Numerators<int128> n;
     int128 D = 1;
-    bool fit = false;
   };
   const auto operands = distinct_operands(terms);
-  const auto numerators = per_operand<Numerators>(operands, [](const Series& s) {
-    Numerators c;
-    c.fit = detail::integer_numerators_128(s, c.n, c.D);
+  const auto numerators = per_operand<Cached>(operands, [](const Series& s) {
+    Cached c;
+    std::vector<int128> v;
+    if (detail::integer_numerators_128(s, v, c.D)) c.n = std::make_shared<const std::vector<int128>>(std::move(v));
     return c;
   });
-  if (!std::all_of(numerators.begin(), numerators.end(), [](const Numerators& c) { return c.fit; })) return false;
+  if (!std::all_of(numerators.begin(), numerators.end(), [](const Cached& c) { return c.n != nullptr; })) return false;
   auto to_mpz_128 = [](int128 v) {
     const uint128 m = magnitude(v);
     mpz_class z(static_cast<unsigned long>(static_cast<std::uint64_t>(m >> 64)));
@@ -1346,8 +1382,8 @@ bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerPro
   mpz_class D = 1;
   std::vector<mpz_class> dens;
   for (const auto& t : terms) {
-    const Numerators& a = numerators[operand_index(operands, t.a)];
-    const Numerators& b = numerators[operand_index(operands, t.b)];
+    const Cached& a = numerators[operand_index(operands, t.a)];
+    const Cached& b = numerators[operand_index(operands, t.b)];
     mpz_class den = to_mpz_128(a.D) * to_mpz_128(b.D) * 2 * t.factor.small_den();
     mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), den.get_mpz_t());
     dens.push_back(std::move(den));
@@ -1374,10 +1410,8 @@ std::optional<std::vector<Term>> accumulate_in_128_bits(const std::vector<Intege
   if ((D.w[2] | D.w[3]) != 0 || (D.w[1] >> 63) != 0) return std::nullopt;
   const auto d = static_cast<int128>((static_cast<uint128>(D.w[1]) << 64) | D.w[0]);
   if (operand_bits(wide).pair > 126) return std::nullopt;
-  std::vector<IntegerProduct<Int128WideTier>> narrow;
-  for (const auto& p : wide) narrow.push_back({p.a, p.b, p.na, p.nb, p.scale});
   try {
-    return accumulate<Int128WideTier>(narrow, d, circles, inner);
+    return accumulate<Int128WideTier>(same_numerators<Int128WideTier>(wide), d, circles, inner);
   } catch (const Overflow&) {
     return std::nullopt;
   }
@@ -1400,18 +1434,10 @@ std::optional<std::vector<Term>> accumulate_in_limbs(const std::vector<IntegerPr
   typename Tier::Acc d;
   if (mpz_sizeinbase(D.get_mpz_t(), 2) > 64 * d.w.size() - 2) return std::nullopt;
   mpz_export(d.w.data(), nullptr, -1, sizeof(std::uint64_t), 0, 0, D.get_mpz_t());  // D > 0
-  std::vector<IntegerProduct<Tier>> wide;
-  for (const auto& p : big) {
-    IntegerProduct<Tier> q{p.a, p.b, std::vector<Big4>(p.na.size()), std::vector<Big4>(p.nb.size()), {}};
-    if (!narrow(p.scale, q.scale)) return std::nullopt;
-    for (std::size_t i = 0; i < p.na.size(); ++i)
-      if (!narrow(p.na[i], q.na[i])) return std::nullopt;
-    for (std::size_t j = 0; j < p.nb.size(); ++j)
-      if (!narrow(p.nb[j], q.nb[j])) return std::nullopt;
-    wide.push_back(std::move(q));
-  }
+  const auto wide = narrowed<Tier>(big, narrow);
+  if (!wide) return std::nullopt;
   try {
-    return accumulate<Tier>(wide, d, circles, inner);
+    return accumulate<Tier>(*wide, d, circles, inner);
   } catch (const Overflow&) {
     return std::nullopt;
   }
@@ -1440,9 +1466,7 @@ std::vector<Term> sum_terms(std::span<const ProductTerm> terms, const SymbolSet&
       if (bits > 64) throw Overflow{};
       return accumulate<Int64Tier>(small, D, circles, inner);
     } catch (const Overflow&) {
-      std::vector<IntegerProduct<Int128Tier>> wide;
-      for (auto& p : small) wide.push_back({p.a, p.b, std::move(p.na), std::move(p.nb), p.scale});
-      return accumulate<Int128Tier>(wide, D, circles, inner);
+      return accumulate<Int128Tier>(same_numerators<Int128Tier>(small), D, circles, inner);
     }
   } catch (const Overflow&) {
     std::vector<IntegerProduct<Int256Tier>> wide;

@@ -27,9 +27,11 @@ class KeyMap {
   };
   explicit KeyMap(std::size_t expected = 16) { rehash(capacity_for(expected)); }
 
-  V& operator[](const Key& k) {
+  V& operator[](const Key& k) { return find_or_insert(k, KeyHash{}(k)); }
+  // The same with k's hash already computed (h = KeyHash{}(k)).
+  V& find_or_insert(const Key& k, std::size_t h) {
     if ((size_ + 1) * 4 > slots_.size() * 3) rehash(slots_.size() * 2);
-    std::size_t i = KeyHash{}(k) & mask_;
+    std::size_t i = h & mask_;
     while (true) {
       Slot& s = slots_[i];
       if (s.key.trig == -1) {
@@ -42,8 +44,9 @@ class KeyMap {
     }
   }
   std::size_t size() const noexcept { return size_; }
-  // Starts loading k's first slot, so that a look-up issued a little later finds it cached.
-  void prefetch(const Key& k) const noexcept { __builtin_prefetch(&slots_[KeyHash{}(k) & mask_]); }
+  // Starts loading the first slot of a key of hash h, so that a look-up issued a little
+  // later finds it cached.
+  void prefetch(std::size_t h) const noexcept { __builtin_prefetch(&slots_[h & mask_]); }
   // Room for n keys without growing. (A table larger than its contents costs its page
   // faults when it is first written, so callers size it from a count, not a bound.)
   void reserve(std::size_t n) {

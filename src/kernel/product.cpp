@@ -883,11 +883,18 @@ std::optional<InnerSymbol> choose_inner_symbol(std::span<const ProductTerm> term
 template <class Acc>
 class Rows {
  public:
-  Rows(std::size_t width, std::size_t expected) : width_(width), index_(expected) { keys_.reserve(expected); }
+  // Room is reserved for twice the expected rows' cells: reserved memory is not touched
+  // until used, while growing the cells by copies would write (and fault in) about twice
+  // their pages.
+  Rows(std::size_t width, std::size_t expected) : width_(width), index_(expected) {
+    keys_.reserve(expected);
+    cells_.reserve(2 * expected * width);
+  }
   std::size_t width() const { return width_; }
   std::size_t size() const { return keys_.size(); }
-  std::uint32_t index(const Key& outer) {
-    std::uint32_t& r = index_[outer];
+  std::uint32_t index(const Key& outer) { return index(outer, KeyHash{}(outer)); }
+  std::uint32_t index(const Key& outer, std::size_t hash) {
+    std::uint32_t& r = index_.find_or_insert(outer, hash);
     if (r == 0) {
       cells_.resize(cells_.size() + width_);
       keys_.push_back(outer);
@@ -896,7 +903,7 @@ class Rows {
     return r - 1;
   }
   Acc* row(const Key& outer) { return at(index(outer)); }
-  void prefetch(const Key& outer) const { index_.prefetch(outer); }
+  void prefetch(std::size_t hash) const { index_.prefetch(hash); }
   Acc* at(std::size_t r) { return cells_.data() + r * width_; }
   const Key& key(std::size_t r) const { return keys_[r]; }
   template <class F>
@@ -979,9 +986,14 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
           std::vector<Acc> product;  // of one pair of groups, before it goes to its two rows
           // The rows of a group of a against every group of b, looked up before the products:
           // the look-ups are then independent of each other and their cache misses overlap.
-          std::vector<Key> keys;
-          std::vector<int> signs;
-          std::vector<std::uint32_t> targets, of_group;  // of_group[h]: b's group h's first target
+          struct Target {
+            Key key;
+            std::size_t hash;
+            int sign;
+            std::uint32_t row;
+          };
+          std::vector<Target> targets;
+          std::vector<std::uint32_t> of_group;  // of_group[h]: b's group h's first target
           std::size_t current = SIZE_MAX;
           for (std::size_t u = first; u < last; ++u) {
             const auto& prod = products[units[u].product];
@@ -1000,20 +1012,18 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             // The product of two groups is a polynomial in the inner symbol that goes, with a
             // sign, to the rows of both arguments of the product formulas (sum and
             // difference): it is multiplied once and added twice.
-            keys.clear();
-            signs.clear();
+            targets.clear();
             of_group.resize(B.groups() + 1);
             for (std::size_t h = 0; h < B.groups(); ++h) {
-              of_group[h] = static_cast<std::uint32_t>(keys.size());
+              of_group[h] = static_cast<std::uint32_t>(targets.size());
               pair_product(A.outer[g], B.outer[h], [&](const Key& k, int sign) {
-                out.prefetch(k);
-                keys.push_back(k);
-                signs.push_back(sign);
+                const std::size_t hash = KeyHash{}(k);
+                out.prefetch(hash);
+                targets.push_back({k, hash, sign, 0});
               });
             }
-            of_group[B.groups()] = static_cast<std::uint32_t>(keys.size());
-            targets.resize(keys.size());
-            for (std::size_t t = 0; t < keys.size(); ++t) targets[t] = out.index(keys[t]);
+            of_group[B.groups()] = static_cast<std::uint32_t>(targets.size());
+            for (auto& t : targets) t.row = out.index(t.key, t.hash);
             for (std::size_t h = 0; h < B.groups(); ++h) {
               const int a_lo = A.lo[g], b_lo = B.lo[h];
               const std::size_t w = static_cast<std::size_t>(A.hi[g] - a_lo + B.hi[h] - b_lo) + 1;
@@ -1025,8 +1035,8 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
                 for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
               }
               for (std::size_t t = of_group[h]; t < of_group[h + 1]; ++t) {
-                Acc* row = out.at(targets[t]) + base + static_cast<std::size_t>(a_lo + b_lo);
-                for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], signs[t]);
+                Acc* row = out.at(targets[t].row) + base + static_cast<std::size_t>(a_lo + b_lo);
+                for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], targets[t].sign);
               }
             }
           }

@@ -121,7 +121,8 @@ void Triangle::extend_whole(int n) {
   });
   for (int i = 1; i <= n; ++i) {
     const auto row = static_cast<std::size_t>(i);
-    Series e = d.entries[row - 1].series() + sums[row - 1];
+    Series e = std::move(sums[row - 1]);
+    e += d.entries[row - 1].series();
     if (i == 1 && first_bracket_ && static_cast<std::size_t>(n - 1) < known())
       e += first_bracket_(generator(static_cast<std::size_t>(n - 1)));  // C(n − 1, n − 1) = 1
     d.entries.emplace_back(std::move(e), space_);
@@ -204,12 +205,18 @@ void Triangle::correct(const Series& c, int from_row) {
   Diagonal& d = diagonals_.back();
   if (d.whole) {
     for (std::size_t i = static_cast<std::size_t>(from_row); i < d.entries.size(); ++i)
-      d.entries[i] = Gradient(d.entries[i].series() + c, space_);
+      d.entries[i] = Gradient(std::move(d.entries[i]).release() + c, space_);
     return;
   }
   for (auto& comb : d.combinations) {
     const Rational g = carried(comb.c)[static_cast<std::size_t>(from_row)];  // Σ_{i≥from_row} c_i
-    if (!g.is_zero()) comb.value = Gradient(comb.value.series() + c * g, space_);
+    if (g.is_zero()) continue;
+    Series v = std::move(comb.value).release();
+    if (g.is_one())
+      v += c;
+    else
+      v += c * g;
+    comb.value = Gradient(std::move(v), space_);
   }
 }
 

@@ -355,22 +355,30 @@ Series periodic_part(const Series& f, std::size_t angle) {
   return Series::from_canonical(f.symbols(), std::move(kept));
 }
 
-Series antiderivative(const Series& f, std::size_t angle) {
+Series antiderivative(Series f, std::size_t angle) {
   if (angle >= f.symbols()->angle_count()) throw std::invalid_argument("antiderivative: angle index out of range");
-  std::vector<Term> out;
-  out.reserve(f.size());
-  for (const auto& t : f.terms()) {
-    const int k = t.key.multiplier(angle);
-    if (k == 0)
-      throw std::domain_error("antiderivative over '" + f.symbols()->angles()[angle] +
-                              "' of a series whose average over it is not zero");
-    // ∫cos(x) dθ = sin(x)/k,  ∫sin(x) dθ = -cos(x)/k
-    Key key = t.key;
-    key.trig ^= 1;
-    out.push_back({key, t.key.is_sin() ? t.coef / Rational(-k) : t.coef / Rational(k)});
+  const SymbolSetPtr symbols = f.symbols();
+  std::vector<Term> terms = std::move(f).release();
+  // ∫cos(x) dθ = sin(x)/k, ∫sin(x) dθ = −cos(x)/k. As in partial_angle, each argument's cos
+  // and sin blocks swap places (the sin block, now cosines, first), so no sort is needed.
+  for (auto begin = terms.begin(); begin != terms.end();) {
+    const std::int64_t argument = begin->key.argument();
+    auto sin_begin = begin;
+    while (sin_begin != terms.end() && sin_begin->key.trig == Key::make_trig(argument, false)) ++sin_begin;
+    auto end = sin_begin;
+    while (end != terms.end() && end->key.trig == Key::make_trig(argument, true)) ++end;
+    for (auto t = begin; t != end; ++t) {
+      const int k = t->key.multiplier(angle);
+      if (k == 0)
+        throw std::domain_error("antiderivative over '" + symbols->angles()[angle] +
+                                "' of a series whose average over it is not zero");
+      t->coef /= Rational(t->key.is_sin() ? -k : k);
+      t->key.trig ^= 1;
+    }
+    std::rotate(begin, sin_begin, end);
+    begin = end;
   }
-  std::sort(out.begin(), out.end(), [](const Term& a, const Term& b) { return a.key < b.key; });
-  return Series::from_canonical(f.symbols(), std::move(out));
+  return Series::from_canonical(symbols, std::move(terms));
 }
 
 }  // namespace deprit

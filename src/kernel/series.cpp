@@ -231,7 +231,7 @@ bool operator==(const Series& a, const Series& b) {
   return a.terms_ == b.terms_;
 }
 
-Series multiply_by_monomial(const Series& f, std::span<const int> exponents) {
+Series multiply_by_monomial(Series f, std::span<const int> exponents) {
   const auto& syms = *f.symbols();
   if (exponents.size() > syms.symbol_count()) throw std::invalid_argument("monomial has more exponents than symbols");
   auto exponent = [&](std::size_t i) { return i < exponents.size() ? exponents[i] : 0; };
@@ -244,17 +244,15 @@ Series multiply_by_monomial(const Series& f, std::span<const int> exponents) {
     Digits e{};
     for (std::size_t i = 0; i < exponents.size(); ++i) e[i] = exponents[i];
     const auto shift = detail::pack_monomial(e);
-    std::vector<Term> out;
-    out.reserve(f.size());
-    for (const auto& t : f.terms()) {
+    const SymbolSetPtr symbols = f.symbols();
+    std::vector<Term> terms = std::move(f).release();
+    for (auto& t : terms) {
       for (std::size_t i = 0; i < exponents.size(); ++i)
         if (e[i] != 0 && std::abs(t.key.exponent(i) + e[i]) > kDigitMax)
           throw std::overflow_error("exponent of '" + syms.symbols()[i] + "' outside [-127, 127]");
-      Key k = t.key;
-      for (std::size_t w = 0; w < kMonomialWords; ++w) k.mono[w] += shift[w];
-      out.push_back({k, t.coef});
+      for (std::size_t w = 0; w < kMonomialWords; ++w) t.key.mono[w] += shift[w];
     }
-    return Series::from_canonical(f.symbols(), std::move(out));
+    return Series::from_canonical(symbols, std::move(terms));
   }
   detail::SeriesBuilder b(f.symbols(), f.size());
   for (const auto& t : f.terms()) {
@@ -269,10 +267,10 @@ Series multiply_by_monomial(const Series& f, std::span<const int> exponents) {
   return b.finish();
 }
 
-Series divide_by_monomial(const Series& f, std::span<const int> exponents) {
+Series divide_by_monomial(Series f, std::span<const int> exponents) {
   std::vector<int> neg(exponents.begin(), exponents.end());
   for (auto& e : neg) e = -e;
-  return multiply_by_monomial(f, neg);
+  return multiply_by_monomial(std::move(f), neg);
 }
 
 Series pow(const Series& f, int exponent) {

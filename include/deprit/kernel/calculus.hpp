@@ -69,6 +69,8 @@ class Gradient {
  public:
   Gradient(Series f, const PhaseSpace& space);
   const Series& series() const noexcept { return f_; }
+  // Gives up the function (and drops its derivatives), for a change in place.
+  Series release() && noexcept { return std::move(f_); }
   const Series& dq(std::size_t pair) const;  // ∂f/∂q of space.pairs()[pair]
   const Series& dp(std::size_t pair) const;  // ∂f/∂p, with the chain rule
  private:
@@ -103,7 +105,8 @@ bool depends_on_angle(const Series& f, std::size_t angle);
 // f minus its average over the angle.
 Series periodic_part(const Series& f, std::size_t angle);
 // The antiderivative over one angle of a series with zero average over it, itself with
-// zero average; std::domain_error naming the angle if the average is not zero.
-Series antiderivative(const Series& f, std::size_t angle);
+// zero average; std::domain_error naming the angle if the average is not zero. f is
+// transformed in place when passed as a temporary.
+Series antiderivative(Series f, std::size_t angle);
 
 }  // namespace deprit

@@ -74,6 +74,9 @@ class Series {
   // Internal: adopts terms that are already canonical and sorted (used by the kernel's
   // own operations; checked in debug builds).
   static Series from_canonical(SymbolSetPtr symbols, std::vector<Term> terms);
+  // Internal: gives up the terms, for the kernel's operations in place (a series passed
+  // by value is transformed without copying its coefficients).
+  std::vector<Term> release() && noexcept { return std::move(terms_); }
 
  private:
   SymbolSetPtr symbols_;
@@ -92,9 +95,10 @@ Series sum_of_products(std::span<const ProductTerm> terms);
 // Throws std::invalid_argument when two series do not share one symbol set.
 void require_same_symbols(const Series& a, const Series& b);
 
-// Multiplication and division by a monomial  prod x_i^e_i  (exponents per symbol).
-Series multiply_by_monomial(const Series& f, std::span<const int> exponents);
-Series divide_by_monomial(const Series& f, std::span<const int> exponents);
+// Multiplication and division by a monomial  prod x_i^e_i  (exponents per symbol); f is
+// transformed in place when passed as a temporary.
+Series multiply_by_monomial(Series f, std::span<const int> exponents);
+Series divide_by_monomial(Series f, std::span<const int> exponents);
 Series pow(const Series& f, int exponent);  // negative exponents only for a single monomial
 // Keeps only the terms whose exponent of `symbol` is at most `max_exponent`.
 Series truncate(const Series& f, std::size_t symbol, int max_exponent);

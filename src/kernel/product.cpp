@@ -626,9 +626,10 @@ std::vector<IntegerProduct<To>> same_numerators(const std::vector<IntegerProduct
 // narrow(from, to), which is false when a value does not fit; nothing if one does not.
 template <class To, class From, class Narrow>
 std::optional<std::vector<IntegerProduct<To>>> narrowed(const std::vector<IntegerProduct<From>>& in, Narrow&& narrow) {
+  using FromNum = typename From::Num;
   using ToNum = typename To::Num;
-  std::vector<std::pair<const void*, Numerators<ToNum>>> done;
-  auto convert = [&](const Numerators<typename From::Num>& n) -> Numerators<ToNum> {
+  std::vector<std::pair<const std::vector<FromNum>*, Numerators<ToNum>>> done;
+  auto convert = [&](const Numerators<FromNum>& n) -> Numerators<ToNum> {
     for (const auto& [from, to] : done)
       if (from == n.get()) return to;
     auto v = std::make_shared<std::vector<ToNum>>(n->size());
@@ -1009,9 +1010,6 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             ca.clear();
             for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i)
               ca.push_back(Mac::prepare_a(Tier::mul((*prod.na)[A.term[i]], prod.scale)));
-            // The product of two groups is a polynomial in the inner symbol that goes, with a
-            // sign, to the rows of both arguments of the product formulas (sum and
-            // difference): it is multiplied once and added twice.
             targets.clear();
             of_group.resize(B.groups() + 1);
             for (std::size_t h = 0; h < B.groups(); ++h) {
@@ -1024,6 +1022,9 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             }
             of_group[B.groups()] = static_cast<std::uint32_t>(targets.size());
             for (auto& t : targets) t.row = out.index(t.key, t.hash);
+            // The product of two groups is a polynomial in the inner symbol that goes, with a
+            // sign, to the rows of both arguments of the product formulas (sum and
+            // difference): it is multiplied once and added twice.
             for (std::size_t h = 0; h < B.groups(); ++h) {
               const int a_lo = A.lo[g], b_lo = B.lo[h];
               const std::size_t w = static_cast<std::size_t>(A.hi[g] - a_lo + B.hi[h] - b_lo) + 1;
@@ -1279,15 +1280,14 @@ std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms
   D = 1;
   struct Cached {
     const Series* s;
-    std::vector<mpz_class> n;
+    Numerators<mpz_class> n;
     mpz_class D;
-    Numerators<mpz_class> shared;
   };
   std::vector<Cached> cache;  // once per distinct operand
   auto numerators = [&](const Series* s, Numerators<mpz_class>& nums) -> const mpz_class& {
     auto it = std::find_if(cache.begin(), cache.end(), [&](const Cached& c) { return c.s == s; });
     if (it == cache.end()) {
-      Cached c{s, {}, 1, nullptr};
+      Cached c{s, nullptr, 1};
       mpz_class last = 1;
       for (const auto& t : s->terms()) {
         mpz_class den = t.coef.denominator();
@@ -1296,20 +1296,21 @@ std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms
         last = std::move(den);
       }
       mpz_class den = 1, quotient = c.D;
-      c.n.reserve(s->size());
+      std::vector<mpz_class> n;
+      n.reserve(s->size());
       for (const auto& t : s->terms()) {
         mpz_class d = t.coef.denominator();
         if (d != den) {
           den = std::move(d);
           quotient = c.D / den;
         }
-        c.n.push_back(t.coef.numerator() * quotient);
+        n.push_back(t.coef.numerator() * quotient);
       }
-      c.shared = std::make_shared<const std::vector<mpz_class>>(std::move(c.n));
+      c.n = std::make_shared<const std::vector<mpz_class>>(std::move(n));
       cache.push_back(std::move(c));
       it = cache.end() - 1;
     }
-    nums = it->shared;
+    nums = it->n;
     return it->D;
   };
   for (const auto& t : terms) {

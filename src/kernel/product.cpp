@@ -623,24 +623,31 @@ std::vector<IntegerProduct<To>> same_numerators(const std::vector<IntegerProduct
 }
 
 // The products in another tier, each distinct operand's numerators converted once by
-// narrow(from, to), which is false when a value does not fit; nothing if one does not.
+// narrow(from, to), which is false when a value does not fit (on all cores when they are
+// many); nothing if one does not.
 template <class To, class From, class Narrow>
 std::optional<std::vector<IntegerProduct<To>>> narrowed(const std::vector<IntegerProduct<From>>& in, Narrow&& narrow) {
   using FromNum = typename From::Num;
   using ToNum = typename To::Num;
-  std::vector<std::pair<const std::vector<FromNum>*, Numerators<ToNum>>> done;
-  auto convert = [&](const Numerators<FromNum>& n) -> Numerators<ToNum> {
-    for (const auto& [from, to] : done)
-      if (from == n.get()) return to;
-    auto v = std::make_shared<std::vector<ToNum>>(n->size());
-    for (std::size_t i = 0; i < n->size(); ++i)
-      if (!narrow((*n)[i], (*v)[i])) return nullptr;
-    done.emplace_back(n.get(), v);
-    return v;
+  std::vector<const std::vector<FromNum>*> from;  // distinct, in the order they first appear
+  for (const auto& p : in)
+    for (const auto* n : {p.na.get(), p.nb.get()})
+      if (std::find(from.begin(), from.end(), n) == from.end()) from.push_back(n);
+  std::size_t values = 0;
+  for (const auto* n : from) values += n->size();
+  std::vector<Numerators<ToNum>> to(from.size());
+  parallel_for(from.size(), values < kParallelOperandTerms ? 1 : hardware_threads(), [&](std::size_t k) {
+    auto v = std::make_shared<std::vector<ToNum>>(from[k]->size());
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (!narrow((*from[k])[i], (*v)[i])) return;
+    to[k] = std::move(v);
+  });
+  auto converted = [&](const Numerators<FromNum>& n) {
+    return to[static_cast<std::size_t>(std::find(from.begin(), from.end(), n.get()) - from.begin())];
   };
   std::vector<IntegerProduct<To>> out;
   for (const auto& p : in) {
-    IntegerProduct<To> q{p.a, p.b, convert(p.na), convert(p.nb), {}};
+    IntegerProduct<To> q{p.a, p.b, converted(p.na), converted(p.nb), {}};
     if (!q.na || !q.nb || !narrow(p.scale, q.scale)) return std::nullopt;
     out.push_back(std::move(q));
   }
@@ -1275,52 +1282,46 @@ std::vector<IntegerProduct<Int64Tier>> small_form(std::span<const ProductTerm> t
 }
 
 std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms, mpz_class& D) {
+  struct Cached {
+    Numerators<mpz_class> n;
+    mpz_class D = 1;
+  };
+  // Once per distinct operand, on all cores when they are large.
+  const auto operands = distinct_operands(terms);
+  const auto numerators = per_operand<Cached>(operands, [](const Series& s) {
+    Cached c;
+    mpz_class last = 1;
+    for (const auto& t : s.terms()) {
+      mpz_class den = t.coef.denominator();
+      if (den == last) continue;
+      mpz_lcm(c.D.get_mpz_t(), c.D.get_mpz_t(), den.get_mpz_t());
+      last = std::move(den);
+    }
+    mpz_class den = 1, quotient = c.D;
+    std::vector<mpz_class> n;
+    n.reserve(s.size());
+    for (const auto& t : s.terms()) {
+      mpz_class d = t.coef.denominator();
+      if (d != den) {
+        den = std::move(d);
+        quotient = c.D / den;
+      }
+      n.push_back(t.coef.numerator() * quotient);
+    }
+    c.n = std::make_shared<const std::vector<mpz_class>>(std::move(n));
+    return c;
+  });
   std::vector<IntegerProduct<BigTier>> products;
   std::vector<mpz_class> dens;
   D = 1;
-  struct Cached {
-    const Series* s;
-    Numerators<mpz_class> n;
-    mpz_class D;
-  };
-  std::vector<Cached> cache;  // once per distinct operand
-  auto numerators = [&](const Series* s, Numerators<mpz_class>& nums) -> const mpz_class& {
-    auto it = std::find_if(cache.begin(), cache.end(), [&](const Cached& c) { return c.s == s; });
-    if (it == cache.end()) {
-      Cached c{s, nullptr, 1};
-      mpz_class last = 1;
-      for (const auto& t : s->terms()) {
-        mpz_class den = t.coef.denominator();
-        if (den == last) continue;
-        mpz_lcm(c.D.get_mpz_t(), c.D.get_mpz_t(), den.get_mpz_t());
-        last = std::move(den);
-      }
-      mpz_class den = 1, quotient = c.D;
-      std::vector<mpz_class> n;
-      n.reserve(s->size());
-      for (const auto& t : s->terms()) {
-        mpz_class d = t.coef.denominator();
-        if (d != den) {
-          den = std::move(d);
-          quotient = c.D / den;
-        }
-        n.push_back(t.coef.numerator() * quotient);
-      }
-      c.n = std::make_shared<const std::vector<mpz_class>>(std::move(n));
-      cache.push_back(std::move(c));
-      it = cache.end() - 1;
-    }
-    nums = it->n;
-    return it->D;
-  };
   for (const auto& t : terms) {
-    IntegerProduct<BigTier> p{t.a, t.b, {}, {}, 1};
-    mpz_class den = numerators(t.a, p.na);
-    den *= numerators(t.b, p.nb);
+    const Cached& a = numerators[operand_index(operands, t.a)];
+    const Cached& b = numerators[operand_index(operands, t.b)];
+    mpz_class den = a.D * b.D;
     den *= 2 * t.factor.denominator();
     mpz_lcm(D.get_mpz_t(), D.get_mpz_t(), den.get_mpz_t());
     dens.push_back(std::move(den));
-    products.push_back(std::move(p));
+    products.push_back({t.a, t.b, a.n, b.n, 1});
   }
   for (std::size_t k = 0; k < products.size(); ++k) products[k].scale = D / dens[k] * terms[k].factor.numerator();
   return products;

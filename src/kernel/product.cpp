@@ -613,6 +613,13 @@ struct IntegerProduct {
   typename Tier::Num scale;
 };
 
+// One operand's numerators over its own common denominator D (none when they do not fit).
+template <class Num>
+struct OperandNumerators {
+  Numerators<Num> n;
+  Num D = 1;
+};
+
 // The products in another tier whose numerators are of the same type: they share them.
 template <class To, class From>
 std::vector<IntegerProduct<To>> same_numerators(const std::vector<IntegerProduct<From>>& in) {
@@ -1282,10 +1289,7 @@ std::vector<IntegerProduct<Int64Tier>> small_form(std::span<const ProductTerm> t
 }
 
 std::vector<IntegerProduct<BigTier>> big_form(std::span<const ProductTerm> terms, mpz_class& D) {
-  struct Cached {
-    Numerators<mpz_class> n;
-    mpz_class D = 1;
-  };
+  using Cached = OperandNumerators<mpz_class>;
   // Once per distinct operand, on all cores when they are large.
   const auto operands = distinct_operands(terms);
   const auto numerators = per_operand<Cached>(operands, [](const Series& s) {
@@ -1372,10 +1376,7 @@ bool wide_form(const std::vector<IntegerProduct<BigTier>>& big, const mpz_class&
 // False if a numerator or scale needs more than 126 bits, or D more than 254.
 bool direct_wide_form(std::span<const ProductTerm> terms, std::vector<IntegerProduct<Int256Tier>>& out, Wide& wide_D) {
   if (!std::all_of(terms.begin(), terms.end(), [](const ProductTerm& t) { return t.factor.is_small(); })) return false;
-  struct Cached {
-    Numerators<int128> n;
-    int128 D = 1;
-  };
+  using Cached = OperandNumerators<int128>;
   const auto operands = distinct_operands(terms);
   const auto numerators = per_operand<Cached>(operands, [](const Series& s) {
     Cached c;

@@ -73,6 +73,25 @@ const Series* PhaseSpace::state_derivative(std::size_t symbol, std::size_t momen
   return nullptr;
 }
 
+namespace {
+// Calls block(begin, sin_begin, end) for each argument's terms, [begin, sin_begin) its
+// cosines and [sin_begin, end) its sines: the terms are ordered by argument, cos before sin,
+// then by monomial. The bounds of a block are found before it is passed on, so `block` may
+// change its terms.
+template <class Block>
+void for_each_argument(const std::vector<Term>& terms, Block&& block) {
+  for (std::size_t begin = 0; begin < terms.size();) {
+    const std::int64_t argument = terms[begin].key.argument();
+    std::size_t sin_begin = begin;
+    while (sin_begin < terms.size() && terms[sin_begin].key.trig == Key::make_trig(argument, false)) ++sin_begin;
+    std::size_t end = sin_begin;
+    while (end < terms.size() && terms[end].key.trig == Key::make_trig(argument, true)) ++end;
+    block(begin, sin_begin, end);
+    begin = end;
+  }
+}
+}  // namespace
+
 Series partial_angle(const Series& f, std::size_t angle) {
   if (angle >= f.symbols()->angle_count()) throw std::invalid_argument("partial_angle: angle index out of range");
   std::vector<Term> out;
@@ -91,16 +110,10 @@ Series partial_angle(const Series& f, std::size_t angle) {
       out.push_back({key, t.key.is_sin() ? t.coef * Rational(k) : t.coef * Rational(-k)});
     }
   };
-  for (std::size_t begin = 0; begin < terms.size();) {
-    const std::int64_t argument = terms[begin].key.argument();
-    std::size_t sin_begin = begin;
-    while (sin_begin < terms.size() && terms[sin_begin].key.trig == Key::make_trig(argument, false)) ++sin_begin;
-    std::size_t end = sin_begin;
-    while (end < terms.size() && terms[end].key.trig == Key::make_trig(argument, true)) ++end;
+  for_each_argument(terms, [&](std::size_t begin, std::size_t sin_begin, std::size_t end) {
     derive(sin_begin, end);    // sin → cos, first
     derive(begin, sin_begin);  // cos → sin
-    begin = end;
-  }
+  });
   return Series::from_canonical(f.symbols(), std::move(out));
 }
 
@@ -361,23 +374,20 @@ Series antiderivative(Series f, std::size_t angle) {
   std::vector<Term> terms = std::move(f).release();
   // ∫cos(x) dθ = sin(x)/k, ∫sin(x) dθ = −cos(x)/k. As in partial_angle, each argument's cos
   // and sin blocks swap places (the sin block, now cosines, first), so no sort is needed.
-  for (auto begin = terms.begin(); begin != terms.end();) {
-    const std::int64_t argument = begin->key.argument();
-    auto sin_begin = begin;
-    while (sin_begin != terms.end() && sin_begin->key.trig == Key::make_trig(argument, false)) ++sin_begin;
-    auto end = sin_begin;
-    while (end != terms.end() && end->key.trig == Key::make_trig(argument, true)) ++end;
-    for (auto t = begin; t != end; ++t) {
-      const int k = t->key.multiplier(angle);
+  for_each_argument(terms, [&](std::size_t begin, std::size_t sin_begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      Term& t = terms[i];
+      const int k = t.key.multiplier(angle);
       if (k == 0)
         throw std::domain_error("antiderivative over '" + symbols->angles()[angle] +
                                 "' of a series whose average over it is not zero");
-      t->coef /= Rational(t->key.is_sin() ? -k : k);
-      t->key.trig ^= 1;
+      t.coef /= Rational(t.key.is_sin() ? -k : k);
+      t.key.trig ^= 1;
     }
-    std::rotate(begin, sin_begin, end);
-    begin = end;
-  }
+    const auto first = terms.begin();
+    std::rotate(first + static_cast<std::ptrdiff_t>(begin), first + static_cast<std::ptrdiff_t>(sin_begin),
+                first + static_cast<std::ptrdiff_t>(end));
+  });
   return Series::from_canonical(symbols, std::move(terms));
 }
 

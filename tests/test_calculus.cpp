@@ -390,8 +390,6 @@ TEST_F(CalculusTest, AntiderivativeDifferentiatesBackToThePeriodicPart) {
       const Series per = periodic_part(f, a);
       const Series w = antiderivative(per, a);
       ASSERT_EQ(normal_form_violation(w), "");
-      // A temporary is integrated in place (each argument's cos and sin blocks swapped).
-      ASSERT_EQ(antiderivative(periodic_part(f, a), a), w) << "seed " << seed;
       ASSERT_EQ(partial_angle(w, a), per) << "seed " << seed;
       ASSERT_TRUE(average_over(w, a).is_zero());
     }

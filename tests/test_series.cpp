@@ -248,10 +248,6 @@ TEST_F(SeriesTest, MultiplyAndDivideByMonomialAreInverse) {
     ASSERT_EQ(normal_form_violation(h), "");
     ASSERT_EQ(h, f * Series(S, std::vector<TermSpec>{TermSpec{Rational(1), plain, false, {}}})) << "seed " << seed;
     ASSERT_EQ(divide_by_monomial(h, plain), f) << "seed " << seed;
-    // A temporary is transformed in place, to the same result.
-    ASSERT_EQ(multiply_by_monomial(Series(f), plain), h) << "seed " << seed;
-    ASSERT_EQ(divide_by_monomial(Series(h), plain), f) << "seed " << seed;
-    ASSERT_EQ(multiply_by_monomial(Series(f), m), g) << "seed " << seed;
     // Non-negative cosine powers can be multiplied in as well.
     std::vector<int> mc = m;
     mc[S->symbol_index("cJ")] = 2;

@@ -1,5 +1,6 @@
 // The deprit command line.
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -57,21 +58,23 @@ void print_hamiltonian() {
 struct MeanOptions {
   std::string case_name;
   int order = 4;
-  std::string gauge = "zero-mean";
+  std::string gauge = "paper";  // the printed states of Section 4 are of this gauge (docs/units.md)
   std::string method = "newton";
-  double gm = attitude::kEarthGM;
+  double gm = attitude::kPaperGM;
+  std::string spin = "axial";
   bool json = false;
 };
 
+// The shortest decimal that reads back as v.
 std::string number(double v) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, end);
 }
 
 // The double-averaged initial state of one of the paper's cases (Section 4).
 void mean(const MeanOptions& o, bool quiet) {
-  const attitude::PaperCase c = attitude::paper_case(o.case_name, o.gm);
+  const attitude::PaperCase c = attitude::paper_case(o.case_name, o.gm, attitude::parse_spin_rate(o.spin));
   const attitude::Theory theory = attitude::build_theory(o.order, parse_gauge(o.gauge), progress_printer(quiet), true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
   const MeanMethod method = o.method == "series" ? MeanMethod::series : MeanMethod::newton;
@@ -82,7 +85,8 @@ void mean(const MeanOptions& o, bool quiet) {
   const auto& q = c.parameters;
   if (o.json) {
     std::cout << "{\"case\": \"" << c.name << "\", \"order\": " << o.order << ", \"gauge\": \"" << o.gauge
-              << "\", \"method\": \"" << o.method << "\",\n \"ell\": " << number(m.ell) << ", \"mu\": " << number(m.mu)
+              << "\", \"method\": \"" << o.method << "\", \"gm\": " << number(o.gm) << ", \"spin\": \"" << o.spin
+              << "\",\n \"ell\": " << number(m.ell) << ", \"mu\": " << number(m.mu)
               << ", \"nu\": " << number(m.nu) << ", \"L\": " << number(m.L) << ", \"M\": " << number(m.M)
               << ", \"N\": " << number(m.N) << ",\n \"params\": {\"a1\": " << number(q.a1) << ", \"a3\": " << number(q.a3)
               << ", \"n\": " << number(q.n) << ", \"kappa\": " << number(q.kappa) << "},\n \"frequencies\": {\"n_mu\": "
@@ -188,7 +192,8 @@ void latex_document(const LatexOptions& o, bool quiet) {
 struct PropagateOptions {
   std::string case_name, state, params, input, times_file, out, terms = "full", method = "newton";
   int order = 4;
-  double periods = 1, gm = attitude::kEarthGM;
+  double periods = 1, gm = attitude::kPaperGM;
+  std::string spin = "axial";
   int steps = 100;
 };
 
@@ -217,7 +222,7 @@ void propagate(const PropagateOptions& o, bool quiet) {
   AttitudeParameters<double> params{};
   AndoyerState<double> state{};
   if (!o.case_name.empty()) {
-    const auto c = attitude::paper_case(o.case_name, o.gm);
+    const auto c = attitude::paper_case(o.case_name, o.gm, attitude::parse_spin_rate(o.spin));
     params = c.parameters;
     state = c.osculating;
   }
@@ -339,6 +344,9 @@ void generate(const GenerateOptions& o, bool quiet) {
 }
 }  // namespace
 
+constexpr const char* kGMHelp = "Earth's GM in km^3/s^2 (default 398600.4415, the value of the paper's printed states)";
+constexpr const char* kSpinHelp =
+    "What 1 rotation per minute fixes: axial (M0 = C 2pi/60 s^-1, the paper's) or total (|omega| = 2pi/60 s^-1)";
 constexpr const char* kGaugeHelp =
     "Generator gauge: zero-mean, or paper (the first transformation's generator that the printed (3.5) implies, "
     "docs/errata.md)";
@@ -392,7 +400,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"zero-mean", "paper"}));
   me->add_option("--method", mo.method, "newton: invert the direct transformations; series: the inverse series")
       ->check(CLI::IsMember({"newton", "series"}));
-  me->add_option("--gm", mo.gm, "Earth's GM in km^3/s^2")->check(CLI::PositiveNumber);
+  me->add_option("--gm", mo.gm, kGMHelp)->check(CLI::PositiveNumber);
+  me->add_option("--spin", mo.spin, kSpinHelp)->check(CLI::IsMember({"axial", "total"}));
   me->add_flag("--json", mo.json, "Print a JSON object");
   me->footer(example({"mean --case test1 --json"}));
   me->callback([&] { mean(mo, quiet); });
@@ -430,7 +439,8 @@ int main(int argc, char** argv) {
   pr->add_option("--periods", po.periods, "Orbital periods P (with --steps)")->check(CLI::PositiveNumber);
   pr->add_option("--steps", po.steps, "Samples t_k = k P T/K, k = 0..K")->check(CLI::Range(1, 100000000));
   pr->add_option("--times", po.times_file, "A file of times in seconds, one per line, instead");
-  pr->add_option("--gm", po.gm, "Earth's GM in km^3/s^2 (with --case)")->check(CLI::PositiveNumber);
+  pr->add_option("--gm", po.gm, std::string(kGMHelp) + " (with --case)")->check(CLI::PositiveNumber);
+  pr->add_option("--spin", po.spin, std::string(kSpinHelp) + " (with --case)")->check(CLI::IsMember({"axial", "total"}));
   pr->add_option("--out", po.out, "CSV file (default: standard output)");
   pr->footer(example({"propagate --case test1 --order 4 --periods 30 --steps 3000 --out test1.csv",
                       "propagate --state 0.1,0,0,0.5,1,0.6 --params 0.157,0.105,0.000426,-2.9e-7 --periods 1 --steps 10"}));
@@ -444,7 +454,10 @@ int main(int argc, char** argv) {
   cmp->add_option("--orders", co.orders, "A..B: the maximum errors of the full theory for each order instead");
   cmp->add_option("--periods", co.options.periods, "Orbital periods to integrate")->check(CLI::PositiveNumber);
   cmp->add_option("--samples", co.options.samples, "Number of time steps of the output")->check(CLI::Range(1, 10000000));
-  cmp->add_option("--gm", co.options.gm, "Earth's GM in km^3/s^2")->check(CLI::PositiveNumber);
+  cmp->add_option("--gm", co.options.gm, kGMHelp)->check(CLI::PositiveNumber);
+  cmp->add_option_function<std::string>(
+         "--spin", [&](const std::string& s) { co.options.spin = attitude::parse_spin_rate(s); }, kSpinHelp)
+      ->check(CLI::IsMember({"axial", "total"}));
   cmp->add_option("--reference", co.reference,
                   "Reference integration: double, quad, or auto (quad up to 3 periods, double beyond)")
       ->check(CLI::IsMember({"auto", "double", "quad"}));

@@ -6,10 +6,18 @@
 
 namespace deprit::attitude {
 
-PaperCase paper_case(const std::string& name, double gm) {
-  if (!(gm > 0) || !std::isfinite(gm)) throw std::invalid_argument("GM must be a positive number");
+SpinRate parse_spin_rate(const std::string& name) {
+  if (name == "axial") return SpinRate::axial;
+  if (name == "total") return SpinRate::total;
+  throw std::invalid_argument("unknown spin rate '" + name + "' (expected axial or total)");
+}
+
+std::string to_string(SpinRate rate) { return rate == SpinRate::axial ? "axial" : "total"; }
+
+PaperCase paper_case(const std::string& name, double gm, SpinRate rate) {
+  if (!(gm > 0) || !std::isfinite(gm)) throw std::invalid_argument("GM must be a positive finite number");
   const double A = 400, C = 600, a = 13000;          // kg km², kg km², km
-  const double omega = 2 * std::numbers::pi / 60;   // |ω|: 1 rotation per minute, rad/s
+  const double omega = 2 * std::numbers::pi / 60;   // 1 rotation per minute, rad/s
   double cI, cJ;
   if (name == "test1") {
     cI = std::cos(70 * std::numbers::pi / 180);
@@ -19,9 +27,9 @@ PaperCase paper_case(const std::string& name, double gm) {
   } else {
     throw std::invalid_argument("unknown case '" + name + "' (expected test1 or test2)");
   }
-  // |ω|² = (ω₁² + ω₂²) + ω₃² with A ω⊥ = M sin J and C ω₃ = M cos J.
+  // total: |ω|² = (ω₁² + ω₂²) + ω₃² with A ω⊥ = M sin J and C ω₃ = M cos J.
   const double sJ = std::sqrt(1 - cJ * cJ);
-  const double M0 = omega / std::sqrt(cJ * cJ / (C * C) + sJ * sJ / (A * A));
+  const double M0 = rate == SpinRate::axial ? C * omega : omega / std::sqrt(cJ * cJ / (C * C) + sJ * sJ / (A * A));
   const double n = std::sqrt(gm / (a * a * a));
   PaperCase c;
   c.name = name;

@@ -173,7 +173,7 @@ Reference resolved_reference(const ComparisonOptions& o) {
 ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
   check_options(o);
   const SymbolSetPtr symbols = attitude::symbol_set();
-  const Model m{attitude::paper_case(o.case_name, o.gm), attitude::equations_of_motion(symbols),
+  const Model m{attitude::paper_case(o.case_name, o.gm, o.spin), attitude::equations_of_motion(symbols),
                 attitude::hamiltonian(symbols)};
   const Reference type = resolved_reference(o);
   const double tolerance = type == Reference::quad ? o.quad_tolerance : o.tolerance;
@@ -197,7 +197,7 @@ ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
 
 ComparisonResult compare_with_reference(const ComparisonOptions& o, const ReferenceIntegration& reference) {
   check_options(o);
-  const attitude::PaperCase c = attitude::paper_case(o.case_name, o.gm);
+  const attitude::PaperCase c = attitude::paper_case(o.case_name, o.gm, o.spin);
   if (reference.times != sample_times(o, c.orbital_period) || reference.states.size() != reference.times.size())
     throw std::invalid_argument("the reference integration is not of this case, GM, span and sampling");
   const attitude::Theory theory = attitude::build_theory(o.order, o.gauge, {}, true);

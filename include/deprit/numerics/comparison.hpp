@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "deprit/model/cases.hpp"
 #include "deprit/model/gauge.hpp"
 
 namespace deprit {
@@ -32,7 +33,8 @@ struct ComparisonOptions {
   Gauge gauge = Gauge::zero_mean;
   double periods = 30;
   int samples = 3000;             // t_k = k·P·T/K, k = 0…K
-  double gm = 398600.4418;        // km³/s²
+  double gm = attitude::kPaperGM;  // km³/s²
+  attitude::SpinRate spin = attitude::SpinRate::axial;
   double tolerance = 1e-13;       // absolute tolerance of the double integration
   double max_phase_per_step = 0.5;
   Reference reference = Reference::automatic;

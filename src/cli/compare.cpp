@@ -38,7 +38,13 @@ void write_numerical(const fs::path& path, const ComparisonResult& r) {
   if (!f) throw std::runtime_error("cannot write " + path.string());
 }
 
-const char* type_name(Reference t) { return t == Reference::quad ? "quad (float128)" : "double"; }
+const char* type_name(Reference t) {
+  switch (t) {
+    case Reference::quad: return "quad (float128)";
+    case Reference::extended: return "extended (long double, split from the unperturbed rotation)";
+    default: return "double";
+  }
+}
 
 std::string five(const std::array<double, 5>& v) {
   char line[200];

@@ -459,8 +459,9 @@ int main(int argc, char** argv) {
          "--spin", [&](const std::string& s) { co.options.spin = attitude::parse_spin_rate(s); }, kSpinHelp)
       ->check(CLI::IsMember({"axial", "total"}));
   cmp->add_option("--reference", co.reference,
-                  "Reference integration: double, quad, or auto (quad up to 3 periods, double beyond)")
-      ->check(CLI::IsMember({"auto", "double", "quad"}));
+                  "Reference integration: auto (= extended: long double, split from the unperturbed rotation), "
+                  "double, or quad (float128, the slow independent check)")
+      ->check(CLI::IsMember({"auto", "double", "extended", "quad"}));
   cmp->add_option("--out", co.out, "Output directory")->required();
   cmp->footer(example({"compare --case test1 --order 4 --periods 30 --out /tmp/test1",
                        "compare --case test2 --order 6 --periods 1 --out /tmp/test2",

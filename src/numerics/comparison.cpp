@@ -2,7 +2,10 @@
 
 #include <boost/multiprecision/float128.hpp>
 #include <cmath>
+#include <future>
+#include <numbers>
 #include <stdexcept>
+#include <type_traits>
 
 #include "deprit/io/json.hpp"
 #include "deprit/kernel/evaluate.hpp"
@@ -11,6 +14,7 @@
 #include "deprit/model/theory.hpp"
 #include "deprit/numerics/integrator.hpp"
 #include "deprit/numerics/propagator.hpp"
+#include "deprit/numerics/rate_evaluator.hpp"
 #include "deprit/numerics/theory_evaluator.hpp"
 
 namespace deprit {
@@ -45,6 +49,42 @@ class InterpretedRates {
   SeriesEvaluator<T> evaluator_;
 };
 
+// The rates of the extended reference: the state, and the symbols (3.3) formed from it, in
+// long double; the series' terms in double, with n, κ, a₁, a₃ folded into the
+// coefficients (RateEvaluator). At J = 10⁻³ (test1) sin J = √(1 − N²/M²) loses six digits
+// to cancellation, which in double costs 10⁻¹² rad in μ per period against the quad
+// integration; with the symbols in long double the double terms cost 10⁻¹⁵, a random
+// rounding of each rate that the steps average (docs/numerics.md). The angles are reduced
+// to [−π, π] in long double first, so that their double values carry 10⁻¹⁶ rad, not an
+// ulp of μ ~ 10⁴ rad.
+class ExtendedRates {
+ public:
+  using Ld = long double;
+  ExtendedRates(const std::vector<std::pair<std::string, Series>>& equations, const AttitudeParameters<double>& p)
+      : p_{Ld(p.a1), Ld(p.a3), Ld(p.n), Ld(p.kappa)},
+        evaluator_(series_of(equations), {{3, p.n}, {4, p.kappa}, {5, p.a1}, {6, p.a3}}) {}
+  AndoyerVectorOf<Ld> operator()(const AndoyerVectorOf<Ld>& x) const {
+    constexpr Ld two_pi = 2 * std::numbers::pi_v<Ld>;
+    const auto s = andoyer_symbols(AndoyerState<Ld>::from_array(x), p_);
+    std::array<double, 11> symbols;
+    for (std::size_t i = 0; i < 11; ++i) symbols[i] = static_cast<double>(s[i]);
+    const std::array<double, 3> angles{static_cast<double>(std::remainder(x[0], two_pi)),
+                                       static_cast<double>(std::remainder(x[1], two_pi)),
+                                       static_cast<double>(std::remainder(x[2], two_pi))};
+    const auto r = evaluator_(symbols, angles);
+    return {r[0], r[1], r[2], r[3], r[4], r[5]};
+  }
+
+ private:
+  static std::array<const Series*, 6> series_of(const std::vector<std::pair<std::string, Series>>& equations) {
+    if (equations.size() != 6) throw std::invalid_argument("the equations of motion are six series");
+    return {&equations[0].second, &equations[1].second, &equations[2].second,
+            &equations[3].second, &equations[4].second, &equations[5].second};
+  }
+  AttitudeParameters<Ld> p_;
+  RateEvaluator<double> evaluator_;
+};
+
 struct Model {
   attitude::PaperCase c;
   std::vector<std::pair<std::string, Series>> equations;
@@ -65,7 +105,11 @@ std::vector<AndoyerVectorOf<Quad>> integrate(const Model& m, const std::vector<d
   io.absolute_tolerance = tolerance;
   io.max_phase_per_step = max_phase;
   IntegrationStats stats;
-  const auto states = integrate_andoyer(InterpretedRates<T>(m.equations, m.c.parameters), x0, times, io, &stats);
+  std::vector<AndoyerVectorOf<T>> states;
+  if constexpr (std::is_same_v<T, long double>)
+    states = integrate_andoyer_split(ExtendedRates(m.equations, m.c.parameters), x0, times, io, &stats);
+  else
+    states = integrate_andoyer(InterpretedRates<T>(m.equations, m.c.parameters), x0, times, io, &stats);
   run.tolerance = tolerance;
   run.max_phase_per_step = max_phase;
   run.steps = stats.accepted;
@@ -110,8 +154,11 @@ std::array<double, 5> max_difference(const std::vector<AndoyerVectorOf<Quad>>& a
 std::vector<AndoyerVectorOf<Quad>> run_of(Reference type, const Model& m, const std::vector<double>& times, double tolerance,
                                   double max_phase, IntegrationRun& run) {
   run.type = type;
-  return type == Reference::quad ? integrate<Quad>(m, times, tolerance, max_phase, run)
-                                 : integrate<double>(m, times, tolerance, max_phase, run);
+  switch (type) {
+    case Reference::quad: return integrate<Quad>(m, times, tolerance, max_phase, run);
+    case Reference::extended: return integrate<long double>(m, times, tolerance, max_phase, run);
+    default: return integrate<double>(m, times, tolerance, max_phase, run);
+  }
 }
 
 std::vector<double> sample_times(const ComparisonOptions& o, double period) {
@@ -123,9 +170,9 @@ std::vector<double> sample_times(const ComparisonOptions& o, double period) {
 void check_options(const ComparisonOptions& o) {
   if (!(o.periods > 0) || !std::isfinite(o.periods)) throw std::invalid_argument("the number of periods must be positive");
   if (o.samples < 1) throw std::invalid_argument("the number of samples must be at least 1");
-  for (double tol : {o.tolerance, o.quad_tolerance})
+  for (double tol : {o.tolerance, o.quad_tolerance, o.extended_tolerance})
     if (!(tol > 0) || !std::isfinite(tol)) throw std::invalid_argument("integration tolerances must be positive");
-  for (double phase : {o.max_phase_per_step, o.quad_max_phase_per_step})
+  for (double phase : {o.max_phase_per_step, o.quad_max_phase_per_step, o.extended_max_phase_per_step})
     if (!(phase > 0) || !std::isfinite(phase)) throw std::invalid_argument("the phase per integration step must be positive");
 }
 
@@ -154,20 +201,20 @@ std::string to_string(Reference reference) {
   switch (reference) {
     case Reference::automatic: return "auto";
     case Reference::double_precision: return "double";
+    case Reference::extended: return "extended";
     case Reference::quad: return "quad";
   }
   throw std::invalid_argument("unknown reference");
 }
 
 Reference parse_reference(const std::string& name) {
-  for (Reference r : {Reference::automatic, Reference::double_precision, Reference::quad})
+  for (Reference r : {Reference::automatic, Reference::double_precision, Reference::extended, Reference::quad})
     if (to_string(r) == name) return r;
-  throw std::invalid_argument("the reference must be auto, double or quad, got '" + name + "'");
+  throw std::invalid_argument("the reference must be auto, double, extended or quad, got '" + name + "'");
 }
 
 Reference resolved_reference(const ComparisonOptions& o) {
-  if (o.reference != Reference::automatic) return o.reference;
-  return o.periods <= kAutomaticQuadPeriods ? Reference::quad : Reference::double_precision;
+  return o.reference == Reference::automatic ? Reference::extended : o.reference;
 }
 
 ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
@@ -176,13 +223,21 @@ ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
   const Model m{attitude::paper_case(o.case_name, o.gm, o.spin), attitude::equations_of_motion(symbols),
                 attitude::hamiltonian(symbols)};
   const Reference type = resolved_reference(o);
-  const double tolerance = type == Reference::quad ? o.quad_tolerance : o.tolerance;
-  const double max_phase = type == Reference::quad ? o.quad_max_phase_per_step : o.max_phase_per_step;
+  const double tolerance = type == Reference::quad       ? o.quad_tolerance
+                           : type == Reference::extended ? o.extended_tolerance
+                                                         : o.tolerance;
+  const double max_phase = type == Reference::quad       ? o.quad_max_phase_per_step
+                           : type == Reference::extended ? o.extended_max_phase_per_step
+                                                         : o.max_phase_per_step;
   ReferenceIntegration r;
   r.times = sample_times(o, m.c.orbital_period);
+  // The check on a second thread (the two share only the model, read-only); should the
+  // reference throw, the future's destructor waits for the check before the model goes.
+  auto check_run = std::async(std::launch::async, [&] {
+    return run_of(type, m, r.times, kCheckToleranceFactor * tolerance, kCheckPhaseFactor * max_phase, r.check);
+  });
   const auto states = run_of(type, m, r.times, tolerance, max_phase, r.run);
-  const auto check =
-      run_of(type, m, r.times, kCheckToleranceFactor * tolerance, kCheckPhaseFactor * max_phase, r.check);
+  const auto check = check_run.get();
   r.error_bound = max_difference(states, check);
   if (type == Reference::quad) {
     r.has_double = true;

@@ -11,19 +11,21 @@
 
 namespace deprit {
 
-// The floating type of the reference integration. Over 30 periods of test1 (11 000 turns
-// of μ, which reaches 5 × 10⁴ rad) the round-off of a double integration accumulates to
-// 10⁻⁸–10⁻⁶ rad in μ, as large as the error of the fourth-order theory itself; quad
-// (boost::multiprecision::float128, a 113-bit significand) removes it, at about 40 times
-// the cost (docs/numerics.md).
+// The reference integration. Over 30 periods of test1 (μ reaches 5 × 10⁴ rad) the
+// round-off of a double integration accumulates to 10⁻⁷ rad in μ, as large as the error of
+// the fourth-order theory. The extended reference integrates each variable's departure
+// from the unperturbed rotation (integrate_andoyer_split) in long double, which keeps its
+// error below 10⁻¹³ rad at a few seconds; quad (boost::multiprecision::float128, a
+// 113-bit significand, without the split) is the slow independent check (docs/numerics.md).
 enum class Reference {
-  automatic,         // quad up to kAutomaticQuadPeriods, double beyond (run time)
+  automatic,         // "auto": extended, whatever the span
   double_precision,  // "double"
+  extended,          // "extended"
   quad,              // "quad"
 };
-inline constexpr double kAutomaticQuadPeriods = 3;
 
-// "auto", "double", "quad"; parse_reference throws std::invalid_argument for another name.
+// "auto", "double", "extended", "quad"; parse_reference throws std::invalid_argument for
+// another name.
 std::string to_string(Reference reference);
 Reference parse_reference(const std::string& name);
 
@@ -44,9 +46,14 @@ struct ComparisonOptions {
   // it passes 0.5 rad steps whose error is 10⁻¹⁵, so the phase limit, not the tolerance, sets
   // the quad integration's accuracy (10⁻¹⁹ at 0.25 rad over 0.2 periods of test2).
   double quad_max_phase_per_step = 0.25;
+  // The extended reference: the rounding that the split leaves is 10⁻¹⁵ rad per period,
+  // so 10⁻¹⁵ and 0.5 rad per step (as double) keep its truncation of the same size; it
+  // is phase-limited (no step rejected) at these settings in test1 and test2.
+  double extended_tolerance = 1e-15;
+  double extended_max_phase_per_step = 0.5;
 };
 
-// Automatic resolved by the span: double_precision or quad.
+// Automatic resolved: extended.
 Reference resolved_reference(const ComparisonOptions& options);
 
 // Differences analytical − numerical at one sample: μ, ν, λ absolute (rad), M and L
@@ -62,7 +69,7 @@ struct ErrorSummary {
 
 // One integration of the non-averaged equations over the samples.
 struct IntegrationRun {
-  Reference type = Reference::double_precision;  // double_precision or quad
+  Reference type = Reference::double_precision;  // double_precision, extended or quad
   double tolerance = 0, max_phase_per_step = 0;
   long steps = 0;
   // Conservation over the samples: max |K(t) − K(0)| / |K(0)| with K the Hamiltonian (2.9),
@@ -73,8 +80,9 @@ struct IntegrationRun {
 
 // The reference the theory is judged against, with its own error bound: the same
 // integration repeated with a tolerance 100 times looser and 0.7 of the phase per step
-// (so that a phase-limited double integration does not repeat the same steps and the same
+// (so that a phase-limited integration does not repeat the same steps and the same
 // round-off), the bound being the largest difference between the two over the samples.
+// The two run concurrently.
 struct ReferenceIntegration {
   IntegrationRun run, check;
   std::array<double, 5> error_bound{};  // μ, ν, λ absolute (rad), M and L relative

@@ -34,6 +34,7 @@ add_library(deprit
   src/kernel/symbols.cpp
   src/kernel/series.cpp
   src/kernel/product.cpp
+  src/kernel/parallel.cpp
   src/kernel/calculus.cpp
   src/kernel/substitute.cpp
   src/kernel/evaluate.cpp

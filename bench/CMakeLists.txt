@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-foreach(b bench_kernel bench_theory)
+foreach(b bench_kernel bench_theory bench_calibration)
   add_executable(${b} ${b}.cpp)
   target_link_libraries(${b} PRIVATE deprit benchmark::benchmark deprit_warnings)
 endforeach()

@@ -21,7 +21,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <type_traits>
 
 #include "canonical.hpp"
@@ -704,25 +703,9 @@ void split_work(std::size_t units, std::size_t threads, Weight&& weight, Work&& 
     if (done * threads >= total * bounds.size() && bounds.size() < threads) bounds.push_back(u + 1);
   }
   bounds.push_back(units);
-  std::vector<std::exception_ptr> errors(bounds.size() - 1);
-  {
-    std::vector<std::jthread> workers;
-    for (std::size_t t = 1; t + 1 < bounds.size(); ++t)
-      workers.emplace_back([&, t] {
-        try {
-          work(t, bounds[t], bounds[t + 1]);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      });
-    try {
-      work(0, bounds[0], bounds[1]);
-    } catch (...) {
-      errors[0] = std::current_exception();
-    }
-  }
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // Chunk t's work goes to its own accumulators whatever thread runs it: on the pool, the
+  // chunks of a nested region may all run on the caller.
+  parallel_for(bounds.size() - 1, threads, [&](std::size_t t) { work(t, bounds[t], bounds[t + 1]); });
 }
 
 // The flat form: every pair of terms is one or two hash-map insertions. Rows (terms of

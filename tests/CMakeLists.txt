@@ -88,6 +88,11 @@ add_test(NAME cli_mean_json COMMAND deprit_cli mean --case test1 --json)
 set_tests_properties(cli_mean_json PROPERTIES PASS_REGULAR_EXPRESSION
   "\"ell\": [-0-9.e]+, \"mu\": [-0-9.e]+, \"nu\": [-0-9.e]+, \"L\": [-0-9.e]+, \"M\": [-0-9.e]+, \"N\": [-0-9.e]+,.*\"params\": \\{\"a1\"")
 
+# The paper's set-up by default (docs/units.md): the gauge, GM and spin of the printed states.
+add_test(NAME cli_mean_paper_setup COMMAND deprit_cli --quiet mean --case test2 --json)
+set_tests_properties(cli_mean_paper_setup PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"gauge\": \"paper\", \"method\": \"newton\", \"gm\": 398600.4415, \"spin\": \"axial\",.*\"mu\": 0\\.000305778907")
+
 add_executable(test_integrator test_integrator.cpp)
 target_link_libraries(test_integrator PRIVATE deprit deprit_theory4_checked GTest::gtest_main deprit_warnings)
 # The quad integrations over a whole orbit take half a minute: label slow (the sanitizer

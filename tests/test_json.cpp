@@ -68,14 +68,14 @@ TEST(JsonWrite, ExactOutputOfATinySeries) {
 }
 
 TEST(JsonWrite, ExactOutputWithCirclePairsEscapesAndNoAngles) {
-  auto s = SymbolSet::make({"c", "s", "a\"b\\"}, {}, {{"c", "s"}});
+  auto s = SymbolSet::make({"c", "s", "a_b"}, {}, {{"c", "s"}});
   // s^2 is written in the normal form 1 - c^2.
   Series h = Series::symbol(s, "s", 2);
   SeriesDocument doc{s, {{"h\n\x01", h}}};
   const std::string expected =
       "{\n"
       "  \"format\": \"deprit-series-1\",\n"
-      "  \"symbols\": [\"c\", \"s\", \"a\\\"b\\\\\"],\n"
+      "  \"symbols\": [\"c\", \"s\", \"a_b\"],\n"
       "  \"angles\": [],\n"
       "  \"circle_pairs\": [[\"c\", \"s\"]],\n"
       "  \"series\": {\n"
@@ -187,13 +187,61 @@ TEST(JsonRead, CirclePairsAreOptionalAndBomIsSkipped) {
   EXPECT_EQ(*doc.find("f"), Series::symbol(doc.symbols, "s", 2));
 }
 
+// Series names are arbitrary strings: the escapes and the non-ASCII code points reach them.
 TEST(JsonRead, NonAsciiNamesAndEscapes) {
   const SeriesDocument doc = read_series_json(
-      "{\"format\": \"deprit-series-1\", \"symbols\": [\"\\u03b8\", \"\xCF\x86\", \"a\\/b\\\"\\\\\\t\"],"
-      " \"angles\": [\"\\ud834\\udd1e\"], \"series\": {}}");
-  EXPECT_EQ(doc.symbols->symbols(), (std::vector<std::string>{"\xCE\xB8", "\xCF\x86", "a/b\"\\\t"}));
-  EXPECT_EQ(doc.symbols->angles(), (std::vector<std::string>{"\xF0\x9D\x84\x9E"}));
-  EXPECT_TRUE(doc.series.empty());
+      "{\"format\": \"deprit-series-1\", \"symbols\": [\"\\u0078\"], \"angles\": [],"
+      " \"series\": {\"\\u03b8\": [], \"\xCF\x86\": [], \"a\\/b\\\"\\\\\\t\": [], \"\\ud834\\udd1e\": []}}");
+  EXPECT_EQ(doc.symbols->symbols(), (std::vector<std::string>{"x"}));
+  ASSERT_EQ(doc.series.size(), 4u);
+  EXPECT_EQ(doc.series[0].first, "\xCE\xB8");
+  EXPECT_EQ(doc.series[1].first, "\xCF\x86");
+  EXPECT_EQ(doc.series[2].first, "a/b\"\\\t");
+  EXPECT_EQ(doc.series[3].first, "\xF0\x9D\x84\x9E");
+}
+
+// Symbol and angle names are identifiers: they reach LaTeX, C++ and messages, so markup
+// such as \input{/etc/hostname} or an unbalanced brace is refused at the name.
+TEST(JsonRead, SymbolAndAngleNamesMustBeIdentifiers) {
+  auto message = [](const std::string& symbols, const std::string& angles) {
+    try {
+      read_series_json("{\"format\": \"deprit-series-1\", \"symbols\": " + symbols + ", \"angles\": " + angles +
+                       ", \"series\": {}}");
+    } catch (const ParseError& e) {
+      return std::to_string(e.column()) + ": " + e.message();
+    }
+    return std::string("accepted");
+  };
+  const std::string rule = " is not an identifier (a letter, then letters, digits or '_', at most 32 characters)";
+  EXPECT_EQ(message(R"(["M", "\\input{/etc/hostname}"])", "[]"), "48: symbol name \"\\\\input{/etc/hostname}\"" + rule);
+  EXPECT_EQ(message(R"(["a{b"])", "[]"), "43: symbol name \"a{b\"" + rule);
+  EXPECT_EQ(message("[]", R"(["nu}"])"), "57: angle name \"nu}\"" + rule);
+  EXPECT_EQ(message(R"(["1x"])", "[]"), "43: symbol name \"1x\"" + rule);
+  EXPECT_EQ(message(R"(["_x"])", "[]"), "43: symbol name \"_x\"" + rule);
+  EXPECT_EQ(message(R"(["a b"])", "[]"), "43: symbol name \"a b\"" + rule);
+  EXPECT_EQ(message("[\"" + std::string(33, 'a') + "\"]", "[]"), "43: symbol name \"" + std::string(33, 'a') + "\"" + rule);
+  EXPECT_EQ(message("[\"" + std::string(32, 'a') + "\", \"a1_B\"]", "[\"ell\"]"), "accepted");
+  EXPECT_TRUE(is_identifier("kappa"));
+  EXPECT_FALSE(is_identifier(""));
+  EXPECT_FALSE(is_identifier("\xCE\xB8"));
+}
+
+TEST(JsonWrite, RefusesNamesTheReaderWouldRefuse) {
+  auto s = SymbolSet::make({"\\input{/etc/hostname}"}, {});
+  EXPECT_THROW(write_series_json(SeriesDocument{s, {}}), std::invalid_argument);
+  EXPECT_THROW(write_series_json(SeriesDocument{SymbolSet::make({"x"}, {"a}"}), {}}), std::invalid_argument);
+}
+
+// A number in a message is shortened: a hostile file must not make a 5000-character line.
+TEST(JsonRead, LongNumbersAreShortenedInMessages) {
+  const std::string digits(5000, '9');
+  try {
+    read_series_json("{\"format\": \"deprit-series-1\", \"symbols\": [\"x\"], \"angles\": [], \"series\": {\"f\": [[\"1\", [" +
+                     digits + "], \"cos\", []]]}}");
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.message(), "exponent 9999999999999999...9999 (5000 characters) outside [-127, 127]");
+  }
 }
 
 // --- Round trips ----------------------------------------------------------------------
@@ -237,11 +285,11 @@ TEST(JsonRoundTrip, FullSizeSymbolSetWithExtremeDigits) {
   for (std::size_t i = 0; i < kMaxSymbols; ++i) {
     std::string name = "x";
     name += std::to_string(i);
-    if (i % 3 == 0) name += "\xE2\x82\x80\"";
-    symbols.push_back(std::move(name));
+    if (i % 3 == 0) name += "_Long_name_of_32_characters";  // the longest identifier
+    symbols.push_back(name.substr(0, kMaxNameLength));
   }
   for (std::size_t j = 0; j < kMaxAngles; ++j) {
-    std::string name = "q\\";
+    std::string name = "q_";
     name += std::to_string(j);
     angles.push_back(std::move(name));
   }
@@ -442,8 +490,8 @@ std::vector<Malformed> malformed_cases() {
       {"missing comma in object", R"({"a": 1 "b": 2})", 1, 9, "expected ',' or '}' after an object member, got '\"'"},
       {"deep nesting", deep + std::string(200, ']') + "}", 1, 163, "nesting deeper than 128 levels"},
       {"CRLF lines", "{\r\n\"format\": 1}", 2, 11, "got 1"},
-      {"columns count code points", R"({"symbols": ["θ", "θ"], "format": "deprit-series-1", "angles": [], "series": {}})", 1, 19,
-       "duplicate symbol name \"θ\""},
+      {"columns count code points", R"({"symbols": ["θ", "x"], "format": "deprit-series-1", "angles": [], "series": {}})", 1, 14,
+       "symbol name \"θ\" is not an identifier"},
       // Symbols, angles and circle pairs.
       {"symbols not a list", doc(R"("x")", "[]", ""), 2, 12, "expected a list of symbol names, got \"x\""},
       {"symbol not a string", doc(R"(["x", 1])", "[]", ""), 2, 18, "expected a symbol name (a string), got 1"},
@@ -525,7 +573,7 @@ TEST(JsonMalformed, VeryDeepNestingNeitherCrashesNorRecursesUnboundedly) {
 // --- Fuzz-ish -------------------------------------------------------------------------
 
 TEST(JsonFuzz, TruncationsAndMutationsEitherParseOrThrowParseError) {
-  auto s = SymbolSet::make({"c", "s", "x\xCE\xB8"}, {"u", "v"}, {{"c", "s"}});
+  auto s = SymbolSet::make({"c", "s", "x_1"}, {"u", "v"}, {{"c", "s"}});
   RandomSeries gen(7, s);
   RandomSeriesOptions o;
   o.terms = 3;

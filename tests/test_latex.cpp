@@ -26,6 +26,39 @@ TEST(Latex, GroupsByMonomialAndUsesTheNames) {
   EXPECT_EQ(to_latex_lines(Series::symbol(s, "a1", 2), LatexNotation{}), std::vector<std::string>{"a1^{2}"});  // no names
 }
 
+TEST(LatexNames, EscapesInTextAndMath) {
+  EXPECT_EQ(latex_escape_text("a_b {c} $&#% ^~ \\input\n"),
+            "a\\_b \\{c\\} \\$\\&\\#\\% \\textasciicircum{}\\textasciitilde{} \\textbackslash{}input ");
+  EXPECT_EQ(latex_escape_math("a1"), "a1");
+  EXPECT_EQ(latex_escape_math("a_1"), "a\\_1");
+  EXPECT_EQ(latex_escape_math("\\input{/etc/hostname}"), "\\text{\\textbackslash{}}input\\text{\\{/}etc\\text{/}hostname\\text{\\}}");
+}
+
+// A name the notation does not map is printed escaped: it can neither run a command nor
+// unbalance the braces (which made latex_width read past the end).
+TEST(LatexNames, NamesAreDataNeverMarkup) {
+  const auto s = SymbolSet::make({"\\input{/etc/hostname}", "a{b", "c_d"}, {"}q"});
+  const int one[] = {1};
+  const Series f = Series::symbol(s, "\\input{/etc/hostname}", 2) * Series::symbol(s, "a{b", -1) *
+                       Series::cosine(s, one) +
+                   Series::symbol(s, "c_d", 3);
+  const auto lines = to_latex_lines(f, LatexNotation{});
+  std::string text;
+  for (const auto& l : lines) text += l;
+  EXPECT_EQ(text.find("\\input{"), std::string::npos) << text;
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\') ++i;  // \{ and \} are characters, not groups
+    else if (text[i] == '{') ++depth;
+    else if (text[i] == '}') EXPECT_GE(--depth, 0) << text;
+  }
+  EXPECT_EQ(depth, 0) << text;
+  EXPECT_NE(text.find("{c\\_d}^{3}"), std::string::npos) << text;
+  EXPECT_NO_THROW(latex_width("\\frac{a{b}{c"));
+  EXPECT_NO_THROW(latex_width("\\frac"));
+  EXPECT_NO_THROW(latex_width("x^{"));
+}
+
 }  // namespace
 
 namespace {

@@ -137,6 +137,27 @@ TEST(Propagator, RejectsSingularAndNonFiniteStates) {
   EXPECT_THROW(with([](auto&, auto& p) { p.kappa = INFINITY; }), std::domain_error);
 }
 
+// The user's state is fine; the transformations driven far out of their range of validity
+// (a GM of 1e300 km^3/s^2) are not: the message must say so, not blame sin I.
+TEST(Propagator, ATransformationLeavingItsDomainIsTheTheorysFault) {
+  const auto c = attitude::paper_case("test1", 1e300);
+  try {
+    AttitudePropagator<double, Compiled<double>> p({}, c.parameters, c.osculating);
+    FAIL() << "no exception";
+  } catch (const std::domain_error& e) {
+    EXPECT_EQ(std::string(e.what()), kLeavesDomain);
+  }
+  // The user's own state is still judged as such.
+  auto s = c.osculating;
+  s.L = s.M;
+  try {
+    AttitudePropagator<double, Compiled<double>> p({}, c.parameters, s);
+    FAIL() << "no exception";
+  } catch (const std::domain_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("sin I = 0", 0), 0u) << e.what();
+  }
+}
+
 TEST(Propagator, WarnsWhenTheSpinIsNotFast) {
   auto c = attitude::paper_case("test2");
   c.parameters.n = 0.5 * c.parameters.a1;  // n/(a1 M) = 0.5

@@ -32,6 +32,14 @@ TEST(TheoryDocument, LeftSidesInThePapersNotation) {
   EXPECT_EQ(latex_left_side("T2_direct_M"), "M' - M'");  // M is not changed by the second: the series is empty
 }
 
+// Series names come from the file: past a known prefix they are data, escaped.
+TEST(TheoryDocument, LeftSidesEscapeTheNames) {
+  EXPECT_EQ(latex_left_side("K2_}\\input{x}"), "K_{\\text{\\}\\textbackslash{}}input\\text{\\{}x\\text{\\}}}");
+  EXPECT_EQ(latex_left_side("my series {1}"), "\\text{my series \\{1\\}}");
+  EXPECT_EQ(latex_left_side("rate_a_b"), "\\frac{da\\_b}{dt}");
+  EXPECT_EQ(latex_left_side("T1_direct_$x"), "\\text{\\$}x - \\text{\\$}x");
+}
+
 TEST(TheoryDocument, RejectsWhatIsNotATheory) {
   SeriesDocument doc;
   EXPECT_THROW(theory_latex_document(doc), std::invalid_argument);

@@ -1,6 +1,5 @@
 // The deprit command line.
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -9,15 +8,22 @@
 #include <algorithm>
 #include <cstdlib>
 #include <malloc.h>
+#include <csignal>
+#include <regex>
 #include <unistd.h>
+#include <charconv>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <iostream>
 
 #include "compare.hpp"
 #include "deprit/emit/cpp.hpp"
+#include "deprit/io/directory_lock.hpp"
+#include "deprit/io/input_file.hpp"
 #include "deprit/io/json.hpp"
 #include "deprit/io/latex.hpp"
+#include "deprit/io/output_file.hpp"
 #include "deprit/io/text.hpp"
 #include "deprit/model/attitude.hpp"
 #include "deprit/model/cases.hpp"
@@ -109,11 +115,17 @@ void mean(const MeanOptions& o, bool quiet) {
 
 struct ShowOptions {
   std::string name, theory, format = "text";
+  std::size_t max_theory_mb = kDefaultMaxTheoryBytes >> 20;
 };
+
+// The cap on a theory file, raised by --max-theory-mb.
+InputLimit theory_limit(std::size_t mb) {
+  return {mb > (SIZE_MAX >> 20) ? SIZE_MAX : mb << 20, "raise it with --max-theory-mb"};
+}
 
 // One series of a generated theory.
 void show(const ShowOptions& o) {
-  const SeriesDocument doc = read_series_file(o.theory);
+  const SeriesDocument doc = read_series_file(o.theory, theory_limit(o.max_theory_mb));
   const Series* f = doc.find(o.name);
   if (!f) throw std::invalid_argument("no series '" + o.name + "' in " + o.theory);
   if (o.format == "json")
@@ -127,6 +139,7 @@ void show(const ShowOptions& o) {
 struct LatexOptions {
   std::string theory, out;
   bool brief = false, no_pdf = false, strict = false;
+  std::size_t max_theory_mb = kDefaultMaxTheoryBytes >> 20;
 };
 
 std::string shell_quote(const std::string& s) {
@@ -138,17 +151,15 @@ std::string shell_quote(const std::string& s) {
 // The whole theory as a LaTeX document, and its PDF when pdflatex is installed.
 void latex_document(const LatexOptions& o, bool quiet) {
   namespace fs = std::filesystem;
-  const SeriesDocument doc = read_series_file(o.theory);
+  const fs::path out = o.out.empty() ? fs::path(o.theory).replace_filename("theory.tex") : fs::path(o.out);
+  const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const DirectoryLock lock(dir);
+  remove_stale_temporaries(dir);
+  const SeriesDocument doc = read_series_file(o.theory, theory_limit(o.max_theory_mb));
   attitude::DocumentOptions options;
   options.brief = o.brief;
   const std::string tex = attitude::theory_latex_document(doc, options);
-  const fs::path out = o.out.empty() ? fs::path(o.theory).replace_filename("theory.tex") : fs::path(o.out);
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
-  {
-    std::ofstream file(out, std::ios::binary);
-    file << tex;
-    if (!file) throw std::runtime_error("cannot write " + out.string());
-  }
+  write_file_atomically(out, tex);
   if (!quiet) std::cerr << "deprit: wrote " << out.string() << "\n";
   if (o.no_pdf) return;
   if (!cli::on_path("pdflatex")) {
@@ -156,15 +167,23 @@ void latex_document(const LatexOptions& o, bool quiet) {
     std::cerr << "deprit: pdflatex not found, no PDF (Debian: texlive-latex-base texlive-latex-extra)\n";
     return;
   }
-  // In a scratch directory, so that only the PDF lands beside the .tex; a fixed
-  // SOURCE_DATE_EPOCH makes the PDF the same bytes on every run.
-  const fs::path work = fs::temp_directory_path() / ("deprit-latex-" + std::to_string(::getpid()));
-  fs::create_directories(work);
-  const fs::path src = work / "theory.tex";
-  fs::copy_file(out, src, fs::copy_options::overwrite_existing);
+  // In a scratch directory of its own (mkdtemp: no name another user could take first), so
+  // that only the PDF lands beside the .tex; a fixed SOURCE_DATE_EPOCH makes the PDF the
+  // same bytes on every run.
+  std::string scratch = (fs::temp_directory_path() / "deprit-latex-XXXXXX").string();
+  if (!::mkdtemp(scratch.data())) throw_write_error(scratch, errno);
+  const fs::path work = scratch;
+  struct Remove {
+    fs::path p;
+    ~Remove() {
+      std::error_code ignored;
+      fs::remove_all(p, ignored);
+    }
+  } remove_work{work};
+  write_file_atomically(work / "theory.tex", tex);
   const std::string command = "cd " + shell_quote(work.string()) +
                               " && SOURCE_DATE_EPOCH=0 FORCE_SOURCE_DATE=1 pdflatex -interaction=nonstopmode "
-                              "-halt-on-error theory.tex >/dev/null 2>&1";
+                              "-halt-on-error -no-shell-escape theory.tex >/dev/null 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream log(work / "theory.log");
   std::string line;
@@ -176,11 +195,10 @@ void latex_document(const LatexOptions& o, bool quiet) {
   }
   const fs::path pdf = fs::path(out).replace_extension(".pdf");
   const bool ok = status == 0 && fs::exists(work / "theory.pdf");
-  if (ok) fs::copy_file(work / "theory.pdf", pdf, fs::copy_options::overwrite_existing);
+  if (ok) copy_file_atomically(work / "theory.pdf", pdf);
   const fs::path kept_log = work / "theory.log";
   fs::path failed_log = fs::path(out).replace_extension(".log");
-  if (!ok && fs::exists(kept_log)) fs::copy_file(kept_log, failed_log, fs::copy_options::overwrite_existing);
-  fs::remove_all(work);
+  if (!ok && fs::exists(kept_log)) copy_file_atomically(kept_log, failed_log);
   if (!ok)
     throw std::runtime_error("pdflatex failed on " + out.string() + (first_error.empty() ? "" : ": " + first_error) +
                              " (log: " + failed_log.string() + ")");
@@ -188,6 +206,9 @@ void latex_document(const LatexOptions& o, bool quiet) {
   if (o.strict && overfull > 0)
     throw std::runtime_error(std::to_string(overfull) + " overfull boxes in " + pdf.string());
 }
+
+// --times holds one number per line: 256 MiB is some 15 million times.
+constexpr std::size_t kMaxTimesBytes = std::size_t(256) << 20;
 
 struct PropagateOptions {
   std::string case_name, state, params, input, times_file, out, terms = "full", method = "newton";
@@ -197,20 +218,51 @@ struct PropagateOptions {
   int steps = 100;
 };
 
+// For messages: an argument as given, its middle elided past 24 characters.
+std::string shortened(std::string_view text) {
+  if (text.size() <= 24) return std::string(text);
+  return std::string(text.substr(0, 10)) + "..." + std::string(text.substr(text.size() - 6)) + " (" +
+         std::to_string(text.size()) + " characters)";
+}
+
+// The whole of `text` as a finite double (no leading '+', no trailing characters), or nothing.
+std::optional<double> finite_number(std::string_view text) {
+  double x = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+// A --times file: one time in seconds per line, blank lines and surrounding blanks ignored.
+std::vector<double> read_times(const std::string& path) {
+  const std::string text = read_input_file(path, {kMaxTimesBytes});
+  std::vector<double> times;
+  std::size_t line_start = 0;
+  for (std::size_t n = 1; line_start < text.size(); ++n) {
+    std::size_t line_end = text.find('\n', line_start);
+    if (line_end == std::string::npos) line_end = text.size();
+    std::string_view line(text.data() + line_start, line_end - line_start);
+    line_start = line_end + 1;
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos) continue;
+    line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+    const auto t = finite_number(line);
+    if (!t) throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected a finite time in seconds, got '" +
+                                        shortened(line) + "'");
+    times.push_back(*t);
+  }
+  if (times.empty()) throw std::invalid_argument(path + " holds no times");
+  return times;
+}
+
 std::vector<double> numbers_of(const std::string& text, std::size_t count, const char* what) {
   std::vector<double> v;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(x)) throw std::invalid_argument(std::string(what) + ": '" + item + "' is not a number");
-    v.push_back(x);
+    const auto x = finite_number(item);
+    if (!x) throw std::invalid_argument(std::string(what) + ": '" + shortened(item) + "' is not a finite number");
+    v.push_back(*x);
   }
   if (v.size() != count)
     throw std::invalid_argument(std::string(what) + " needs " + std::to_string(count) + " comma-separated numbers");
@@ -230,6 +282,10 @@ void propagate(const PropagateOptions& o, bool quiet) {
   if (!o.input.empty()) {
     // {"state": {"ell": …, "mu": …, "nu": …, "L": …, "M": …, "N": …}, "params": {"a1": …, "a3": …, "n": …, "kappa": …}}
     const NumberTable table = read_number_table_file(o.input);
+    for (const auto& [group, values] : table)
+      if (group != "state" && group != "params")
+        throw std::invalid_argument(o.input + ": unknown member \"" + shortened(group) +
+                                    "\" (only \"state\" and \"params\" are allowed)");
     auto take = [&](const char* group, std::initializer_list<const char*> names) {
       auto g = std::find_if(table.begin(), table.end(), [&](const auto& e) { return e.first == group; });
       if (g == table.end()) throw std::invalid_argument(o.input + ": no \"" + group + "\" object");
@@ -264,82 +320,110 @@ void propagate(const PropagateOptions& o, bool quiet) {
     params = {v[0], v[1], v[2], v[3]};
   }
   if (!have_state || !have_params) throw std::invalid_argument("give --case, --input FILE, or both --state and --params");
+  check_andoyer(state, params);  // before the theory is built: bad input is reported alone
   std::vector<double> times;
   if (!o.times_file.empty()) {
-    std::ifstream in(o.times_file);
-    if (!in) throw std::invalid_argument("cannot read " + o.times_file);
-    std::string line;
-    for (int n = 1; std::getline(in, line); ++n) {
-      if (line.empty()) continue;
-      std::size_t used = 0;
-      double t = 0;
-      try {
-        t = std::stod(line, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || !std::isfinite(t))
-        throw std::invalid_argument(o.times_file + ":" + std::to_string(n) + ": expected a time in seconds");
-      times.push_back(t);
-    }
+    times = read_times(o.times_file);
   } else {
     const double period = 2 * std::numbers::pi / params.n;
-    for (int k = 0; k <= o.steps; ++k) times.push_back(k * o.periods * period / o.steps);
+    for (int k = 0; k <= o.steps; ++k) times.push_back(k * (o.periods * period) / o.steps);
+    if (!std::all_of(times.begin(), times.end(), [](double t) { return std::isfinite(t); }))
+      throw std::invalid_argument("--periods " + shortened(number(o.periods)) + " with n = " + shortened(number(params.n)) +
+                                  " gives times beyond the range of double");
   }
-  check_andoyer(state, params);  // before the theory is built: bad input is reported alone
+  if (!o.out.empty() && std::filesystem::is_directory(o.out))
+    throw std::invalid_argument("--out " + o.out + " is a directory; name the CSV file");
   const attitude::Theory theory = attitude::build_theory(o.order, Gauge::zero_mean, progress_printer(quiet), true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
   AttitudePropagator<double, InterpretedTheory<double>> p(InterpretedTheory<double>(doc), params, state,
                                                           o.method == "series" ? MeanMethod::series : MeanMethod::newton);
   for (const auto& w : p.warnings()) std::cerr << "deprit: warning: " << w << "\n";
-  std::ofstream file;
-  if (!o.out.empty()) {
-    file.open(o.out);
-    if (!file) throw std::invalid_argument("cannot write " + o.out);
-  }
-  std::ostream& out = o.out.empty() ? std::cout : file;
-  out << "t,ell,mu,nu,L,M,N,lambda\n";
   const TheoryTerms terms = o.terms == "secular" ? TheoryTerms::secular : TheoryTerms::full;
-  for (double t : times) {
+  auto row = [&](double t) {
     const auto s = p.state(t, terms);
-    out << number(t) << ',' << number(s.ell) << ',' << number(s.mu) << ',' << number(s.nu) << ',' << number(s.L) << ','
-        << number(s.M) << ',' << number(s.N) << ',' << number(p.lambda(s, t)) << '\n';
+    return number(t) + ',' + number(s.ell) + ',' + number(s.mu) + ',' + number(s.nu) + ',' + number(s.L) + ',' +
+           number(s.M) + ',' + number(s.N) + ',' + number(p.lambda(s, t)) + '\n';
+  };
+  // The first row before the first byte: a theory that fails at the epoch writes nothing.
+  const std::string first = row(times.front());
+  const std::string header = "t,ell,mu,nu,L,M,N,lambda\n";
+  if (o.out.empty()) {
+    std::cout << header << first;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      std::cout << row(times[k]);
+      if (!std::cout) check_standard_output();  // stop at a full disk rather than compute on
+    }
+    return;
+  }
+  AtomicFile file(o.out);
+  file.write(header);
+  file.write(first);
+  for (std::size_t k = 1; k < times.size(); ++k) file.write(row(times[k]));
+  file.commit();
+}
+
+// A module directory is replaced whole, so it may hold only the emitter's files (those of
+// any earlier module, whatever its unit count): anything else the user keeps there would
+// be deleted with the old module.
+void require_module_directory(const std::filesystem::path& cpp) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(cpp, ec)) return;
+  if (!fs::is_directory(cpp)) throw std::invalid_argument("--cpp-out " + cpp.string() + " is not a directory");
+  for (const auto& entry : fs::directory_iterator(cpp)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = name == "theory.hpp" || (name.rfind("tables_", 0) == 0 && entry.path().extension() == ".cpp");
+    if (!ours || !entry.is_regular_file())
+      throw std::invalid_argument(cpp.string() + " holds " + shortened(name) +
+                                  ", which is not an emitted file; the module directory is replaced whole, so name "
+                                  "a new or module directory with --cpp-out");
   }
 }
 
 void generate(const GenerateOptions& o, bool quiet) {
+  namespace fs = std::filesystem;
+  const fs::path out(o.out);
+  fs::path cpp = o.cpp_out.empty() ? out / "cpp" : fs::path(o.cpp_out);
+  if (cpp.filename().empty()) cpp = cpp.parent_path();
+  // Before the computation, which may take hours: a second run into the same directory, or
+  // a module directory that is not ours, is refused at once.
+  const DirectoryLock lock(out);
+  remove_stale_temporaries(out);
+  std::optional<DirectoryLock> module_lock;
+  if (!o.no_cpp) {
+    require_module_directory(cpp);
+    const fs::path parent = cpp.has_parent_path() ? cpp.parent_path() : fs::path(".");
+    fs::create_directories(parent);
+    if (!fs::equivalent(parent, out)) {
+      module_lock.emplace(parent);
+      remove_stale_temporaries(parent);
+    }
+  }
   const attitude::Theory theory =
       attitude::build_theory(o.order, parse_gauge(o.gauge), progress_printer(quiet), !o.no_transforms);
-  std::filesystem::create_directories(o.out);
-  const std::string path = (std::filesystem::path(o.out) / "theory.json").string();
+  // The new module is complete on disk before theory.json is replaced, and swapped in just
+  // after: a failure before the swap leaves the old theory and module together.
+  std::optional<AtomicDirectory> module;
+  if (!o.no_cpp) {
+    // The C++ module: the secular frequencies, every transformation equation and the
+    // equations of motion.
+    std::vector<std::pair<std::string, Series>> emitted = {
+        {"n_mu", theory.n_mu}, {"n_nu", theory.n_nu}, {"n_ell", theory.n_ell}};
+    emitted.insert(emitted.end(), theory.transformations.begin(), theory.transformations.end());
+    // The non-averaged equations of motion, for the numerical integration the theory is
+    // compared with.
+    emitted.insert(emitted.end(), theory.equations_of_motion.begin(), theory.equations_of_motion.end());
+    CppModuleOptions options;
+    options.banner = "deprit theory of order " + std::to_string(o.order) + ", gauge " + o.gauge + ".";
+    module.emplace(cpp);
+    for (const auto& f : emit_cpp(emitted, options)) module->write(f.name, f.text);
+  }
+  const std::string path = (out / "theory.json").string();
   write_series_file(path, SeriesDocument{theory.symbols, attitude::named_series(theory),
                                          {{"order", std::to_string(o.order)}, {"gauge", to_string(theory.gauge)}}});
   if (!quiet) std::cerr << "deprit: wrote " << path << "\n";
-  if (o.no_cpp) return;
-  // The C++ module: the secular frequencies, every transformation equation and the
-  // equations of motion.
-  std::vector<std::pair<std::string, Series>> emitted = {
-      {"n_mu", theory.n_mu}, {"n_nu", theory.n_nu}, {"n_ell", theory.n_ell}};
-  emitted.insert(emitted.end(), theory.transformations.begin(), theory.transformations.end());
-  // The non-averaged equations of motion, for the numerical integration the theory is
-  // compared with.
-  emitted.insert(emitted.end(), theory.equations_of_motion.begin(), theory.equations_of_motion.end());
-  CppModuleOptions options;
-  options.banner = "deprit theory of order " + std::to_string(o.order) + ", gauge " + o.gauge + ".";
-  const auto cpp = o.cpp_out.empty() ? std::filesystem::path(o.out) / "cpp" : std::filesystem::path(o.cpp_out);
-  // Stale files of an earlier module (another unit count) must not survive; only files
-  // that look like the emitter's own are removed, whatever directory the user named.
-  std::filesystem::create_directories(cpp);
-  for (const auto& entry : std::filesystem::directory_iterator(cpp)) {
-    const std::string name = entry.path().filename().string();
-    const bool ours = name == "theory.hpp" || (name.rfind("tables_", 0) == 0 && entry.path().extension() == ".cpp");
-    if (ours && entry.is_regular_file()) std::filesystem::remove(entry.path());
-  }
-  for (const auto& f : emit_cpp(emitted, options)) {
-    std::ofstream out(cpp / f.name, std::ios::binary);
-    out << f.text;
-    if (!out) throw std::runtime_error("cannot write " + (cpp / f.name).string());
-  }
+  if (!module) return;
+  module->commit();
   if (!quiet) std::cerr << "deprit: wrote " << cpp.string() << "/\n";
 }
 }  // namespace
@@ -347,6 +431,62 @@ void generate(const GenerateOptions& o, bool quiet) {
 constexpr const char* kGMHelp = "Earth's GM in km^3/s^2 (default 398600.4415, the value of the paper's printed states)";
 constexpr const char* kSpinHelp =
     "What 1 rotation per minute fixes: axial (M0 = C 2pi/60 s^-1, the paper's) or total (|omega| = 2pi/60 s^-1)";
+namespace {
+// CLI11's PositiveNumber lets NaN and infinity through, and its Range echoes the argument in
+// full: these check the whole text and name the range in words.
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto x = finite_number(text);
+        return x && *x > 0 ? std::string() : std::string("must be a positive finite number");
+      },
+      "POSITIVE");
+}
+
+CLI::Validator integer_from(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        long long v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        const bool ok = ec == std::errc() && end == text.data() + text.size() && v >= lo && v <= hi;
+        return ok ? std::string() : "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+      },
+      "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+// Every message is one short line: control characters become spaces, long runs of digits
+// (a 5000-digit argument, DBL_MAX written out) are elided, and the whole is capped.
+std::string one_short_line(std::string message) {
+  static const std::regex option_colon("^(--[a-z-]+): (must )");
+  message = std::regex_replace(message, option_colon, "$1 $2");
+  std::string out;
+  for (std::size_t i = 0; i < message.size();) {
+    std::size_t j = i;
+    while (j < message.size() && message[j] >= '0' && message[j] <= '9') ++j;
+    if (j - i > 20) {
+      out.append(message, i, 8).append("...(").append(std::to_string(j - i)).append(" digits)");
+      i = j;
+      continue;
+    }
+    if (j > i) {
+      out.append(message, i, j - i);
+      i = j;
+      continue;
+    }
+    const auto c = static_cast<unsigned char>(message[i++]);
+    out += c < 0x20 || c == 0x7F ? ' ' : static_cast<char>(c);
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  constexpr std::size_t kMax = 400;
+  if (out.size() > kMax) {
+    std::size_t cut = kMax;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;  // whole code points
+    out = out.substr(0, cut) + "...";
+  }
+  return out;
+}
+}  // namespace
+
 constexpr const char* kGaugeHelp =
     "Generator gauge: zero-mean, or paper (the first transformation's generator that the printed (3.5) implies, "
     "docs/errata.md)";
@@ -357,6 +497,10 @@ int main(int argc, char** argv) {
   // zeroed pages, a page fault per 4 KiB: keep freed memory in the process instead.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // Past ulimit -f a write must fail with EFBIG, reported like any full disk, instead of
+  // the signal killing deprit with the output half-written.
+  std::signal(SIGXFSZ, SIG_IGN);
+  use_checked_standard_output();
   CLI::App app{"deprit: Deprit's Lie-transform method for the attitude of an oblate satellite under gravity-gradient "
                "torque (San-Juan, Lopez & Lopez 2012)"};
   app.require_subcommand(1);
@@ -379,7 +523,7 @@ int main(int argc, char** argv) {
   GenerateOptions gen;
   auto* g = app.add_subcommand("generate", "Compute the double-averaged theory to a given order and write DIR/theory.json");
   g->add_option("--order", gen.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
-      ->check(CLI::Range(1, attitude::kMaxOrder));
+      ->check(integer_from(1, attitude::kMaxOrder));
   g->add_option("--gauge", gen.gauge, kGaugeHelp)
       ->check(CLI::IsMember({"zero-mean", "paper"}));
   g->add_option("--out", gen.out, "Output directory")->required();
@@ -395,12 +539,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"test1", "test2"}));
   me->add_option("--order", mo.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
-      ->check(CLI::Range(1, attitude::kMaxOrder));
+      ->check(integer_from(1, attitude::kMaxOrder));
   me->add_option("--gauge", mo.gauge, kGaugeHelp)
       ->check(CLI::IsMember({"zero-mean", "paper"}));
   me->add_option("--method", mo.method, "newton: invert the direct transformations; series: the inverse series")
       ->check(CLI::IsMember({"newton", "series"}));
-  me->add_option("--gm", mo.gm, kGMHelp)->check(CLI::PositiveNumber);
+  me->add_option("--gm", mo.gm, kGMHelp)->check(positive_finite());
   me->add_option("--spin", mo.spin, kSpinHelp)->check(CLI::IsMember({"axial", "total"}));
   me->add_flag("--json", mo.json, "Print a JSON object");
   me->footer(example({"mean --case test1 --json"}));
@@ -411,6 +555,8 @@ int main(int argc, char** argv) {
   sh->add_option("name", so.name, "Series name, e.g. n_mu, K2_4, T1_direct_mu")->required();
   sh->add_option("--theory", so.theory, "theory.json written by deprit generate")->required();
   sh->add_option("--format", so.format, "text, latex or json")->check(CLI::IsMember({"text", "latex", "json"}));
+  sh->add_option("--max-theory-mb", so.max_theory_mb, "Refuse a theory file larger than this many MiB (default 1024)")
+      ->check(integer_from(1, 1 << 30));
   sh->footer(example({"show n_mu --theory series/order-4/theory.json --format latex"}));
   sh->callback([&] { show(so); });
 
@@ -421,6 +567,8 @@ int main(int argc, char** argv) {
   lx->add_flag("--brief", lo.brief, "Only (3.1), (3.5), (3.7) and (3.9): no generators or transformation equations");
   lx->add_flag("--no-pdf", lo.no_pdf, "Do not run pdflatex");
   lx->add_flag("--strict", lo.strict, "Fail when pdflatex is missing or reports overfull boxes");
+  lx->add_option("--max-theory-mb", lo.max_theory_mb, "Refuse a theory file larger than this many MiB (default 1024)")
+      ->check(integer_from(1, 1 << 30));
   lx->footer(example({"latex --theory series/order-4/theory.json --out /tmp/order-4/theory.tex"}));
   lx->callback([&] { latex_document(lo, quiet); });
 
@@ -433,13 +581,13 @@ int main(int argc, char** argv) {
                  "JSON file {\"state\": {\"ell\": ..., \"mu\", \"nu\", \"L\", \"M\", \"N\"}, \"params\": {\"a1\", \"a3\", \"n\", \"kappa\"}}; "
                  "--state and --params override it");
   pr->add_option("--order", po.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
-      ->check(CLI::Range(1, attitude::kMaxOrder));
+      ->check(integer_from(1, attitude::kMaxOrder));
   pr->add_option("--terms", po.terms, "secular or full")->check(CLI::IsMember({"secular", "full"}));
   pr->add_option("--method", po.method, "Mean elements: newton or series")->check(CLI::IsMember({"newton", "series"}));
-  pr->add_option("--periods", po.periods, "Orbital periods P (with --steps)")->check(CLI::PositiveNumber);
-  pr->add_option("--steps", po.steps, "Samples t_k = k P T/K, k = 0..K")->check(CLI::Range(1, 100000000));
+  pr->add_option("--periods", po.periods, "Orbital periods P (with --steps)")->check(positive_finite());
+  pr->add_option("--steps", po.steps, "Samples t_k = k P T/K, k = 0..K")->check(integer_from(1, 100000000));
   pr->add_option("--times", po.times_file, "A file of times in seconds, one per line, instead");
-  pr->add_option("--gm", po.gm, std::string(kGMHelp) + " (with --case)")->check(CLI::PositiveNumber);
+  pr->add_option("--gm", po.gm, std::string(kGMHelp) + " (with --case)")->check(positive_finite());
   pr->add_option("--spin", po.spin, std::string(kSpinHelp) + " (with --case)")->check(CLI::IsMember({"axial", "total"}));
   pr->add_option("--out", po.out, "CSV file (default: standard output)");
   pr->footer(example({"propagate --case test1 --order 4 --periods 30 --steps 3000 --out test1.csv",
@@ -450,11 +598,11 @@ int main(int argc, char** argv) {
   auto* cmp = app.add_subcommand("compare", "The paper's Section 4 experiments: the theory against a numerical integration");
   cmp->add_option("--case", co.options.case_name, "test1 or test2")->check(CLI::IsMember({"test1", "test2"}));
   cmp->add_option("--order", co.options.order, "Order N of the theory (1.." + std::to_string(attitude::kMaxOrder) + ")")
-      ->check(CLI::Range(1, attitude::kMaxOrder));
+      ->check(integer_from(1, attitude::kMaxOrder));
   cmp->add_option("--orders", co.orders, "A..B: the maximum errors of the full theory for each order instead");
-  cmp->add_option("--periods", co.options.periods, "Orbital periods to integrate")->check(CLI::PositiveNumber);
-  cmp->add_option("--samples", co.options.samples, "Number of time steps of the output")->check(CLI::Range(1, 10000000));
-  cmp->add_option("--gm", co.options.gm, kGMHelp)->check(CLI::PositiveNumber);
+  cmp->add_option("--periods", co.options.periods, "Orbital periods to integrate")->check(positive_finite());
+  cmp->add_option("--samples", co.options.samples, "Number of time steps of the output")->check(integer_from(1, 10000000));
+  cmp->add_option("--gm", co.options.gm, kGMHelp)->check(positive_finite());
   cmp->add_option_function<std::string>(
          "--spin", [&](const std::string& s) { co.options.spin = attitude::parse_spin_rate(s); }, kSpinHelp)
       ->check(CLI::IsMember({"axial", "total"}));
@@ -468,17 +616,36 @@ int main(int argc, char** argv) {
                        "compare --case test1 --orders 2..6 --periods 1 --out /tmp/sweep"}));
   cmp->callback([&] { cli::run_compare(co, quiet); });
 
+  // CLI11 would say only "A subcommand is required" of `deprit frobnicate`.
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--quiet" || word == "-q") continue;
+    if (word.rfind('-', 0) == 0) break;  // --help and the like: CLI11's to handle
+    const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
+    if (std::none_of(subcommands.begin(), subcommands.end(), [&](const CLI::App* a) { return a->get_name() == word; })) {
+      std::string names;
+      for (const CLI::App* a : subcommands) names += (names.empty() ? "" : ", ") + a->get_name();
+      std::cerr << "deprit: unknown subcommand '" << one_short_line(shortened(word)) << "' (the subcommands are " << names
+                << ")\n";
+      return 2;
+    }
+    break;
+  }
   try {
     app.parse(argc, argv);
+    check_standard_output();
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "deprit: " << e.what() << "\n";
+    std::cerr << "deprit: " << one_short_line(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "deprit: out of memory\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "deprit: " << e.what() << "\n";
+    std::cerr << "deprit: " << one_short_line(e.what()) << "\n";
     return 2;
   }
   return 0;

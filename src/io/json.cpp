@@ -13,6 +13,8 @@
 #include <span>
 #include <system_error>
 
+#include "deprit/io/input_file.hpp"
+#include "deprit/io/output_file.hpp"
 #include "deprit/kernel/key.hpp"
 
 namespace deprit {
@@ -64,6 +66,19 @@ bool is_valid_utf8(std::string_view s) {
   }
   return true;
 }
+
+constexpr std::string_view kIdentifierGrammar = "(a letter, then letters, digits or '_', at most 32 characters)";
+
+bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+
+}  // namespace
+
+bool is_identifier(std::string_view name) {
+  if (name.empty() || name.size() > kMaxNameLength || !is_letter(name[0])) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) { return is_letter(c) || (c >= '0' && c <= '9') || c == '_'; });
+}
+
+namespace {
 
 void append_utf8(std::string& out, std::uint32_t cp) {
   if (cp < 0x80) {
@@ -122,6 +137,15 @@ std::string quoted_short(std::string_view s) {
   std::size_t cut = kLimit;
   while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // whole code points only
   return quoted(s.substr(0, cut)) + "...";
+}
+
+// For error messages: a number as written, its middle elided past 40 characters, so that a
+// 5000-digit exponent does not become a 5000-character message.
+std::string number_short(std::string_view raw) {
+  constexpr std::size_t kLimit = 40;
+  if (raw.size() <= kLimit) return std::string(raw);
+  return std::string(raw.substr(0, 16)) + "..." + std::string(raw.substr(raw.size() - 4)) + " (" +
+         std::to_string(raw.size()) + " characters)";
 }
 
 std::string plural(std::size_t n, std::string_view word) {
@@ -504,6 +528,9 @@ class DocumentReader {
       const char* article = std::string_view(what).starts_with('a') ? "an " : "a ";
       std::string name = read_string_at(name_at, article + std::string(what) + " name (a string)");
       if (name.empty()) fail(name_at, std::string("empty ") + what + " name");
+      if (!is_identifier(name))
+        fail(name_at, std::string(what) + " name " + quoted_short(name) + " is not an identifier " +
+                          std::string(kIdentifierGrammar));
       names.push_back({std::move(name), name_at});
     }
     return names;
@@ -708,7 +735,7 @@ class DocumentReader {
         const auto [end, ec] = std::from_chars(raw.data(), raw.data() + raw.size(), v);
         if (ec == std::errc() && end == raw.data() + raw.size() && v >= -kDigitMax && v <= kDigitMax)
           return static_cast<int>(v);
-        fail(at, std::string(what) + " " + std::string(raw) + " outside [-" + std::to_string(kDigitMax) + ", " +
+        fail(at, std::string(what) + " " + number_short(raw) + " outside [-" + std::to_string(kDigitMax) + ", " +
                      std::to_string(kDigitMax) + "]");
       }
     }
@@ -744,11 +771,15 @@ void append_names(std::string& out, const std::vector<std::string>& names) {
   out.push_back(']');
 }
 
+void require_identifier(std::string_view name, const char* what) {
+  if (!is_identifier(name))
+    throw std::invalid_argument(std::string("write_series_json: ") + what + " name " + quoted_short(name) +
+                                " is not an identifier " + std::string(kIdentifierGrammar));
+}
+
 void require_utf8(std::string_view name, const char* what) {
   if (!is_valid_utf8(name)) throw std::invalid_argument(std::string("write_series_json: ") + what + " name is not valid UTF-8");
 }
-
-std::string error_text(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 }  // namespace
 
@@ -768,8 +799,8 @@ const Series* SeriesDocument::find(std::string_view name) const {
 std::string write_series_json(const SeriesDocument& doc) {
   if (!doc.symbols) throw std::invalid_argument("write_series_json: the document has no symbol set");
   const SymbolSet& syms = *doc.symbols;
-  for (const auto& s : syms.symbols()) require_utf8(s, "a symbol");
-  for (const auto& a : syms.angles()) require_utf8(a, "an angle");
+  for (const auto& s : syms.symbols()) require_identifier(s, "symbol");
+  for (const auto& a : syms.angles()) require_identifier(a, "angle");
   std::set<std::string_view> properties;
   for (const auto& [name, value] : doc.properties) {
     require_utf8(name, "a property");
@@ -856,13 +887,7 @@ SeriesDocument read_series_json(std::string_view text, std::string_view source) 
 }
 
 void write_series_file(const std::string& path, const SeriesDocument& doc) {
-  const std::string text = write_series_json(doc);
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing: " + error_text(errno));
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!wrote || !closed) throw std::runtime_error("cannot write '" + path + "': " + error_text(wrote ? errno : write_errno));
+  write_file_atomically(path, write_series_json(doc));
 }
 
 NumberTable read_number_table(std::string_view text, std::string_view source) {
@@ -872,22 +897,22 @@ NumberTable read_number_table(std::string_view text, std::string_view source) {
   if (lex.peek() != '{') lex.fail(root, "expected an object, got " + lex.describe_value(root));
   lex.seek(root + 1);
   NumberTable table;
+  std::set<std::string> groups;  // the duplicate checks must stay O(n log n) on hostile input
   bool first = true;
   std::size_t key_at = 0;
   while (lex.next_member(first, key_at)) {
     const std::string group = lex.key();
-    for (const auto& [name, values] : table)
-      if (name == group) lex.fail(key_at, "duplicate key " + quoted_short(group));
+    if (!groups.insert(group).second) lex.fail(key_at, "duplicate key " + quoted_short(group));
     const std::size_t at = lex.pos();
     if (lex.peek() != '{') lex.fail(at, "expected an object of numbers for " + quoted_short(group) + ", got " + lex.describe_value(at));
     lex.seek(at + 1);
     std::vector<std::pair<std::string, double>> values;
+    std::set<std::string> names;
     bool inner_first = true;
     std::size_t name_at = 0;
     while (lex.next_member(inner_first, name_at)) {
       const std::string name = lex.key();
-      for (const auto& v : values)
-        if (v.first == name) lex.fail(name_at, "duplicate key " + quoted_short(name));
+      if (!names.insert(name).second) lex.fail(name_at, "duplicate key " + quoted_short(name));
       const std::size_t value_at = lex.pos();
       const int c = lex.peek();
       if (c != '-' && !is_digit(c)) lex.fail(value_at, "expected a number for " + quoted_short(name) + ", got " + lex.describe_value(value_at));
@@ -901,25 +926,32 @@ NumberTable read_number_table(std::string_view text, std::string_view source) {
   return table;
 }
 
-namespace {
-// The whole file; std::runtime_error naming the path if it cannot be opened or read.
-std::string read_text_file(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error("cannot open '" + path + "': " + error_text(errno));
-  std::string text;
-  char buf[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  const bool failed = std::ferror(f) != 0;
-  const int read_errno = errno;
-  std::fclose(f);
-  if (failed) throw std::runtime_error("cannot read '" + path + "': " + error_text(read_errno));
-  return text;
+SeriesDocument read_series_file(const std::string& path, const InputLimit& limit) {
+  return read_series_json(read_input_file(path, limit), path);
 }
-}  // namespace
 
-SeriesDocument read_series_file(const std::string& path) { return read_series_json(read_text_file(path), path); }
+NumberTable read_number_table_file(const std::string& path) {
+  return read_number_table(read_input_file(path, {kMaxNumberTableBytes}), path);
+}
 
-NumberTable read_number_table_file(const std::string& path) { return read_number_table(read_text_file(path), path); }
+std::string write_number_table(const NumberTable& table) {
+  std::string out = "{";
+  for (std::size_t g = 0; g < table.size(); ++g) {
+    out += g ? ",\n " : "";
+    append_quoted(out, table[g].first);
+    out += ": {";
+    const auto& values = table[g].second;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i) out += ", ";
+      append_quoted(out, values[i].first);
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", values[i].second);
+      out += ": ";
+      out += number;
+    }
+    out += "}";
+  }
+  return out + "}\n";
+}
 
 }  // namespace deprit

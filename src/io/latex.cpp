@@ -177,19 +177,20 @@ class Printer {
 
   std::string name(const std::string& s) const {
     auto it = n_.names.find(s);
-    return it == n_.names.end() ? s : it->second;
+    return it == n_.names.end() ? latex_escape_math(s) : it->second;
   }
 
   static std::string power(const std::string& base, int e) {
     if (e == 1) return base;
-    const bool brace = base.find('\'') != std::string::npos || base.find(' ') != std::string::npos;
+    const bool brace = base.find('\'') != std::string::npos || base.find(' ') != std::string::npos ||
+                       base.find("\\_") != std::string::npos || base.find("\\text") != std::string::npos;
     return (brace ? "{" + base + "}" : base) + "^{" + std::to_string(e) + "}";
   }
 
   std::string circle_angle(std::size_t k) const {
     const std::string& cos_name = syms_.symbols()[syms_.circle_pairs()[k].cos_index];
     auto it = n_.circle_angles.find(cos_name);
-    return it == n_.circle_angles.end() ? cos_name : it->second;
+    return it == n_.circle_angles.end() ? latex_escape_math(cos_name) : it->second;
   }
 
   // \cos^{e} I'' or \sin^{e} J'.
@@ -387,6 +388,7 @@ double latex_width(const std::string& tex) {
       }
       if (cmd == "frac") {
         // \frac{a}{b}: as wide as the wider of a and b.
+        // Unbalanced braces (foreign input) end the group at the end of the text.
         auto group = [&](std::size_t& k) {
           int depth = 0;
           const std::size_t start = k;
@@ -394,8 +396,9 @@ double latex_width(const std::string& tex) {
             if (tex[k] == '{') ++depth;
             if (tex[k] == '}' && --depth == 0) break;
           }
+          const std::size_t end = std::min(k, tex.size());
           ++k;
-          return tex.substr(start + 1, k - start - 2);
+          return end > start + 1 ? tex.substr(start + 1, end - start - 1) : std::string();
         };
         std::size_t k = j;
         const std::string a = group(k), b = group(k);
@@ -435,6 +438,44 @@ double latex_width(const std::string& tex) {
     ++i;
   }
   return w;
+}
+
+std::string latex_escape_text(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    switch (ch) {
+      case '\\': out += "\\textbackslash{}"; break;
+      case '^': out += "\\textasciicircum{}"; break;
+      case '~': out += "\\textasciitilde{}"; break;
+      case '{': case '}': case '$': case '&': case '#': case '_': case '%':
+        out += '\\';
+        out += ch;
+        break;
+      default:
+        out += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7F ? ' ' : ch;
+    }
+  }
+  return out;
+}
+
+std::string latex_escape_math(std::string_view name) {
+  std::string out;
+  for (std::size_t i = 0; i < name.size();) {
+    const char ch = name[i];
+    if (std::isalnum(static_cast<unsigned char>(ch))) {
+      out += ch;
+      ++i;
+    } else if (ch == '_') {
+      out += "\\_";
+      ++i;
+    } else {
+      std::size_t j = i;
+      while (j < name.size() && !std::isalnum(static_cast<unsigned char>(name[j])) && name[j] != '_') ++j;
+      out += "\\text{" + latex_escape_text(name.substr(i, j - i)) + "}";
+      i = j;
+    }
+  }
+  return out;
 }
 
 namespace {

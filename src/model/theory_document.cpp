@@ -36,7 +36,7 @@ bool parse_transformation(const std::string& name, TransformationName& t) {
 std::string variable_name(const std::string& variable, int stage) {
   const auto names = latex_notation(stage).names;
   auto it = names.find(variable);
-  return it == names.end() ? variable : it->second;
+  return it == names.end() ? latex_escape_math(variable) : it->second;
 }
 
 const char* kPreamble = R"(\documentclass[10pt]{article}
@@ -65,7 +65,8 @@ std::string latex_left_side(const std::string& name) {
     const std::string from = variable_name(t.variable, t.stage - 1), to = variable_name(t.variable, t.stage);
     return t.direct ? from + " - " + to : to + " - " + from;
   }
-  auto index = [&](std::size_t prefix) { return name.substr(prefix); };
+  // The name comes from a file: what follows a known prefix is data too.
+  auto index = [&](std::size_t prefix) { return latex_escape_math(std::string_view(name).substr(prefix)); };
   if (starts_with(name, "H_")) return "H_{" + index(2) + "}";
   if (starts_with(name, "K1_")) return "K_{0," + index(3) + "}";
   if (starts_with(name, "K2_")) return "K_{" + index(3) + "}";
@@ -74,8 +75,8 @@ std::string latex_left_side(const std::string& name) {
   if (name == "n_mu") return "n_\\mu";
   if (name == "n_nu") return "n_\\nu";
   if (name == "n_ell") return "n_\\ell";
-  if (starts_with(name, "rate_")) return "\\frac{d" + variable_name(index(5), 0) + "}{dt}";
-  return "\\text{" + name + "}";
+  if (starts_with(name, "rate_")) return "\\frac{d" + variable_name(name.substr(5), 0) + "}{dt}";
+  return "\\text{" + latex_escape_text(name) + "}";
 }
 
 std::string theory_latex_document(const SeriesDocument& doc, const DocumentOptions& options) {

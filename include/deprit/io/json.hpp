@@ -30,6 +30,9 @@
 //    still be valid JSON). A repeated top-level key or series name is an error.
 //  * "format", "symbols", "angles" and "series" are required; "format" must be exactly
 //    "deprit-series-1". Series names are arbitrary strings (the empty one included).
+//  * Symbol and angle names are identifiers (is_identifier): a letter, then letters, digits
+//    or '_', at most 32 characters. They are data that reach LaTeX, C++ and messages, so
+//    the reader refuses anything else at the name, and the writer does not write it.
 //  * Name problems (empty, duplicate, unknown or reused in a circle pair) point at the
 //    name; a symbol set the kernel still refuses (too many symbols) points at "symbols",
 //    or at "angles" when there are too many angles.
@@ -59,9 +62,20 @@
 #include <utility>
 #include <vector>
 
+#include "deprit/io/input_file.hpp"
 #include "deprit/kernel/series.hpp"
 
 namespace deprit {
+
+inline constexpr std::size_t kMaxNameLength = 32;
+// [A-Za-z][A-Za-z0-9_]*, at most kMaxNameLength characters.
+bool is_identifier(std::string_view name);
+
+// A theory file larger than this is refused before it is read (order 8 with its
+// transformations is 7 MB; each order multiplies the size by about 2.3).
+inline constexpr std::size_t kDefaultMaxTheoryBytes = std::size_t(1) << 30;
+// The input of deprit propagate is a dozen numbers.
+inline constexpr std::size_t kMaxNumberTableBytes = std::size_t(1) << 20;
 
 struct SeriesDocument {
   SymbolSetPtr symbols;
@@ -105,11 +119,15 @@ SeriesDocument read_series_json(std::string_view text, std::string_view source =
 // finite numbers, or a duplicate key.
 using NumberTable = std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>;
 NumberTable read_number_table(std::string_view text, std::string_view source = "<input>");
+// At most kMaxNumberTableBytes (read_input_file).
 NumberTable read_number_table_file(const std::string& path);
+// The table as JSON, numbers in %.17g: read_number_table gives the same table back.
+std::string write_number_table(const NumberTable& table);
 
-// std::runtime_error naming the path if the file cannot be written or read; parse
-// errors are ParseErrors whose source is the path.
+// std::runtime_error naming the path if the file cannot be written or read (write: atomic,
+// output_file.hpp; read: a regular file within `limit`, input_file.hpp); parse errors are
+// ParseErrors whose source is the path.
 void write_series_file(const std::string& path, const SeriesDocument& doc);
-SeriesDocument read_series_file(const std::string& path);
+SeriesDocument read_series_file(const std::string& path, const InputLimit& limit = {kDefaultMaxTheoryBytes});
 
 }  // namespace deprit

@@ -10,6 +10,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "deprit/kernel/series.hpp"
@@ -31,5 +32,13 @@ std::string latex_equation(const std::string& lhs, const Series& f, const LatexN
 
 // Rough printed width of a LaTeX math string, in digit widths (for line breaking).
 double latex_width(const std::string& tex);
+
+// Names are data, never markup: a symbol, angle or series name that the notation does not
+// map is printed through these, so that no name can run a LaTeX command (\input{…}) or
+// unbalance the braces. Text mode (inside \text{…}): the ten special characters as their
+// escapes, control characters as spaces. Math mode: letters and digits as they are, '_'
+// as \_, anything else in a \text{…}.
+std::string latex_escape_text(std::string_view text);
+std::string latex_escape_math(std::string_view name);
 
 }  // namespace deprit

@@ -94,6 +94,19 @@ std::array<T, 11> andoyer_symbols(const AndoyerState<T>& s, const AttitudeParame
   return {s.M, s.N, s.L, p.n, p.kappa, p.a1, p.a3, cI, sqrt(1 - cI * cI), cJ, sqrt(1 - cJ * cJ)};
 }
 
+// What a transformation computed, as opposed to the user's state: a failure of check_andoyer
+// there is the theory's, and saying "sin I = 0" would blame an input value that is fine.
+inline constexpr const char* kLeavesDomain = "the theory's transformation leaves its domain at this input";
+
+template <class T>
+void check_transformed(const AndoyerState<T>& s, const AttitudeParameters<T>& p) {
+  try {
+    check_andoyer(s, p);
+  } catch (const std::domain_error&) {
+    throw std::domain_error(kLeavesDomain);
+  }
+}
+
 template <class T, class Evaluator>
 class AttitudePropagator {
  public:
@@ -140,7 +153,7 @@ class AttitudePropagator {
       // m has the momenta of mean_: the second transformation's coefficients at them are
       // stage2_'s, and the result is that of direct(m) to the bit.
       if (stage2_) {
-        check_andoyer(m, p_);
+        check_transformed(m, p_);
         const auto d = (*stage2_)(angles(m));
         auto x = m.as_array();
         for (std::size_t i = 0; i < 6; ++i) x[i] += d[i];
@@ -158,8 +171,9 @@ class AttitudePropagator {
  private:
   static std::array<T, 3> angles(const AndoyerState<T>& s) { return {s.ell, s.mu, s.nu}; }
 
+  // s is the checked input or what a transformation made of it.
   AndoyerState<T> apply(int stage, bool direct, const AndoyerState<T>& s) const {
-    check_andoyer(s, p_);
+    check_transformed(s, p_);
     const auto d = theory_.delta(stage, direct, andoyer_symbols(s, p_), angles(s));
     auto x = s.as_array();
     for (std::size_t i = 0; i < 6; ++i) x[i] += d[i];

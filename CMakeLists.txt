@@ -48,6 +48,7 @@ add_library(deprit
   src/io/json.cpp
   src/io/latex.cpp
   src/io/circle_polynomial.cpp
+  src/io/expression.cpp
   src/io/output_file.cpp
   src/io/directory_lock.cpp
   src/io/input_file.cpp

@@ -55,6 +55,7 @@ add_library(deprit
   src/model/attitude.cpp
   src/model/theory.cpp
   src/model/gauge.cpp
+  src/model/problem.cpp
   src/model/cases.cpp
   src/model/theory_document.cpp
   src/numerics/comparison.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <boost/multiprecision/float128.hpp>
+#include <random>
 
 #include "deprit/io/json.hpp"
 #include "deprit/kernel/evaluate.hpp"
@@ -10,6 +11,7 @@
 #include "deprit/model/cases.hpp"
 #include "deprit/numerics/comparison.hpp"
 #include "deprit/numerics/integrator.hpp"
+#include "deprit/numerics/rate_evaluator.hpp"
 #include "deprit/numerics/theory_evaluator.hpp"
 #include "theory.hpp"
 
@@ -74,6 +76,14 @@ double energy(const AndoyerVector& x, const AttitudeParameters<double>& p) {
 }
 
 AndoyerVector vector_of(const AndoyerState<double>& s) { return s.as_array(); }
+
+// The unperturbed rotation of integrate_andoyer_split: the torque-free rates (κ = 0) at x₀.
+std::array<long double, 3> torque_free_rates(const attitude::PaperCase& c) {
+  AttitudeParameters<double> p = c.parameters;
+  p.kappa = 0;
+  const auto r = RatesOf<long double>(p)(in_type<long double>(c.osculating.as_array()));
+  return {r[0], r[1], r[2]};
+}
 
 TEST(Integrator, ConservesTheHamiltonianAndN) {
   const auto c = attitude::paper_case("test1");
@@ -200,6 +210,162 @@ TEST(Integrator, QuadNeverReturnsAStateOutsideTheDomain) {
                std::domain_error);
 }
 
+// A motion with the reference's difficulty and a closed-form solution: μ turns at a₁M
+// (0.16 rad/s, 7 × 10⁴ rad after 4.4 × 10⁵ s, as over 30 periods of test1) while M is
+// forced through the slow angle ℓ = ℓ₀ − n t (from ℓ₀ = 0 μ departs from the rotation at
+// a₁M₀ by at most 2a₁ε/n² = 0.35 rad, as μ does from its torque-free rotation in test1):
+//     dM/dt = ε cos ℓ  ⇒  M = M₀ + ε (sin ℓ₀ − sin ℓ)/n,
+//     dμ/dt = a₁M      ⇒  μ = μ₀ + a₁M₀t + a₁(ε/n)(t sin ℓ₀ − (cos ℓ − cos ℓ₀)/n),
+//     dν/dt = −bN, L and N constant.
+struct ForcedRotation {
+  static constexpr double a1 = 0.157, b = 0.0524, n = 4.26e-4, eps = 2e-7;
+  template <class T>
+  AndoyerVectorOf<T> operator()(const AndoyerVectorOf<T>& x) const {
+    using std::cos;
+    return {T(-n), T(a1) * x[4], T(-b) * x[5], T(0), T(eps) * cos(x[0]), T(0)};
+  }
+  static AndoyerVectorOf<Quad> exact(const AndoyerVectorOf<Quad>& x0, double time) {
+    const Quad t(time), ell = x0[0] - Quad(n) * t, e(eps), nn(n), a(a1);
+    return {ell,
+            x0[1] + a * x0[4] * t + a * (e / nn) * (t * sin(x0[0]) - (cos(ell) - cos(x0[0])) / nn),
+            x0[2] - Quad(b) * x0[5] * t,
+            x0[3],
+            x0[4] + e * (sin(x0[0]) - sin(ell)) / nn,
+            x0[5]};
+  }
+};
+
+TEST(IntegratorSplit, FollowsAnExactlySolvableMotionOverSeventyThousandRadians) {
+  const AndoyerVector x0{0.0, 0.3, -0.2, 0.34, 1.0, 0.6};
+  const std::array<long double, 3> omega{-ForcedRotation::n, ForcedRotation::a1 * x0[4], -ForcedRotation::b * x0[5]};
+  std::vector<double> times;
+  for (int k = 1; k <= 30; ++k) times.push_back(k * 14751.0);
+  const auto split =
+      integrate_andoyer_split(ForcedRotation{}, in_type<long double>(x0), omega, times, {1e-15, 0, 1.0, 0.5});
+  const auto plain = integrate_andoyer(ForcedRotation{}, in_type<long double>(x0), times, {1e-15, 0, 1.0, 0.5});
+  std::vector<AndoyerVectorOf<Quad>> exact, split_q, plain_q;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    exact.push_back(ForcedRotation::exact(in_type<Quad>(x0), times[k]));
+    split_q.push_back(in_type<Quad>(AndoyerVector{}));
+    plain_q.push_back(in_type<Quad>(AndoyerVector{}));
+    for (std::size_t i = 0; i < 6; ++i) {
+      split_q[k][i] = Quad(split[k][i]);
+      plain_q[k][i] = Quad(plain[k][i]);
+    }
+  }
+  ASSERT_GT(static_cast<double>(exact.back()[1]), 6.9e4);
+  // The split keeps the rounding of ω t and δ (10⁻¹⁴ rad); the same integration of μ
+  // itself in long double accumulates an ulp of μ per step.
+  EXPECT_LT(max_difference(split_q, exact), 1e-13);
+  EXPECT_GT(max_difference(plain_q, exact), 1e-11);
+}
+
+TEST(IntegratorSplit, AgreesWithQuadOnTest1) {
+  // 0.2 periods of test1 (460 rad of μ) with the emitted rates: the split long double
+  // integration against the quad one (0.25 rad per step, 10⁻²⁰); the double integration
+  // of the same settings is off by its round-off, a thousand times more.
+  const auto c = attitude::paper_case("test1");
+  std::vector<double> times;
+  for (int k = 1; k <= 4; ++k) times.push_back(0.05 * k * c.orbital_period);
+  const auto x0 = vector_of(c.osculating);
+  const auto q = integrate_andoyer(RatesOf<Quad>(c.parameters), in_type<Quad>(x0), times, {1e-20, 0, 1.0, 0.25});
+  IntegrationStats stats;
+  const auto e = integrate_andoyer_split(RatesOf<long double>(c.parameters), in_type<long double>(x0),
+                                         torque_free_rates(c), times,
+                                         {1e-15, 0, 1.0, 0.5}, &stats);
+  const auto d = integrate_andoyer(Rates(c.parameters), x0, times, {1e-13, 0, 1.0, 0.5});
+  std::vector<AndoyerVectorOf<Quad>> e_q, d_q;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    e_q.push_back(in_type<Quad>(AndoyerVector{}));
+    for (std::size_t i = 0; i < 6; ++i) e_q[k][i] = Quad(e[k][i]);
+    d_q.push_back(in_type<Quad>(d[k]));
+    EXPECT_TRUE(in_andoyer_domain(e[k]));
+    EXPECT_EQ(e[k][5], static_cast<long double>(x0[5]));  // N exactly: rate_N = 0 and ω_N = 0
+  }
+  EXPECT_EQ(stats.rejected, 0);  // phase-limited, as in deprit compare
+  const double extended_error = max_difference(e_q, q), double_error = max_difference(d_q, q);
+  EXPECT_LT(extended_error, 1e-15);
+  EXPECT_GT(double_error, 1e3 * extended_error);
+}
+
+TEST(IntegratorSplit, NeverReturnsAStateOutsideTheDomain) {
+  const auto c = attitude::paper_case("test1");
+  IntegrationStats stats;
+  const auto out =
+      integrate_andoyer_split(RatesOf<long double>(c.parameters), in_type<long double>(vector_of(c.osculating)),
+                              torque_free_rates(c), {0.02 * c.orbital_period, 0.04 * c.orbital_period}, {1e-4, 0, 2000.0, 50.0}, &stats);
+  for (const auto& x : out) EXPECT_TRUE(in_andoyer_domain(x));
+  EXPECT_GT(stats.left_domain, 0);
+  EXPECT_THROW(integrate_andoyer_split(RatesOf<long double>(c.parameters), AndoyerVectorOf<long double>{0, 0, 0, 0.5, 1, 1},
+                                       torque_free_rates(c), {1.0}),
+               std::domain_error);
+  EXPECT_THROW(integrate_andoyer_split(RatesOf<long double>(c.parameters), in_type<long double>(vector_of(c.osculating)),
+                                       torque_free_rates(c), {1.0}, {1e-12, 0, 1.0, 0}),
+               std::invalid_argument);
+}
+
+TEST(RateEvaluator, EqualsTheSeriesEvaluatorAtRandomStates) {
+  // The grouped evaluation with n, κ, a₁, a₃ folded into the coefficients against
+  // SeriesEvaluator term by term, in long double (so that the difference is the
+  // evaluator's, not double rounding) and in double.
+  const auto c = attitude::paper_case("test2");
+  const auto& p = c.parameters;
+  const auto equations = attitude::equations_of_motion(attitude::symbol_set());
+  std::array<const Series*, 6> series;
+  std::vector<const Series*> list;
+  for (std::size_t v = 0; v < 6; ++v) list.push_back(series[v] = &equations[v].second);
+  const SeriesEvaluator<long double> reference(list);
+  const RateEvaluator<long double> grouped(
+      series, {{3, (long double)p.n}, {4, (long double)p.kappa}, {5, (long double)p.a1}, {6, (long double)p.a3}});
+  const RateEvaluator<double> grouped_double(series, {{3, p.n}, {4, p.kappa}, {5, p.a1}, {6, p.a3}});
+  const AttitudeParameters<long double> q{p.a1, p.a3, p.n, p.kappa};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-10, 10), ratio(-0.95, 0.95), M(0.5, 2);
+  for (int k = 0; k < 200; ++k) {
+    const double m = M(rng);
+    const AndoyerState<long double> x{angle(rng), angle(rng), angle(rng), ratio(rng) * m, m, ratio(rng) * m};
+    const auto sym = andoyer_symbols(x, q);
+    const std::array<long double, 3> angles{x.ell, x.mu, x.nu};
+    const auto want = reference(std::span<const long double>(sym), std::span<const long double>(angles));
+    const auto got = grouped(sym, angles);
+    std::array<double, 11> sym_d;
+    for (std::size_t i = 0; i < 11; ++i) sym_d[i] = static_cast<double>(sym[i]);
+    const auto got_d = grouped_double(sym_d, {double(x.ell), double(x.mu), double(x.nu)});
+    for (std::size_t v = 0; v < 6; ++v) {
+      const long double scale = std::max(1.0L, std::fabs(want[v]));
+      EXPECT_LE(std::fabs(got[v] - want[v]), 1e-17L * scale) << "state " << k << ", rate " << v;
+      EXPECT_LE(std::fabs(got_d[v] - want[v]), 1e-14L * scale) << "state " << k << ", rate " << v;
+    }
+  }
+  EXPECT_THROW(RateEvaluator<double>(series, {{11, 1.0}}), std::invalid_argument);
+}
+
+TEST(Comparison, ExtendedReferenceAgreesWithQuad) {
+  // deprit compare's default reference over 0.1 periods of test1: its two-run bound, and
+  // the independent check: its states against the quad reference's (both rounded to double
+  // at the end, μ ~ 230 rad: an ulp is 3 × 10⁻¹⁴).
+  ComparisonOptions o;
+  o.order = 2;
+  o.periods = 0.1;
+  o.samples = 10;
+  const ReferenceIntegration extended = integrate_reference(o);
+  EXPECT_EQ(extended.run.type, Reference::extended);
+  EXPECT_EQ(extended.check.type, Reference::extended);
+  EXPECT_FALSE(extended.has_double);
+  EXPECT_LT(extended.error_bound[0], 1e-14);
+  EXPECT_LT(extended.run.energy_drift, 1e-17);
+  EXPECT_EQ(extended.run.N_drift, 0);
+  o.reference = Reference::quad;
+  const ReferenceIntegration quad = integrate_reference(o);
+  ASSERT_EQ(quad.states.size(), extended.states.size());
+  double deviation = 0;
+  for (std::size_t k = 0; k < quad.states.size(); ++k)
+    for (std::size_t i = 0; i < 6; ++i) deviation = std::max(deviation, std::fabs(quad.states[k][i] - extended.states[k][i]));
+  EXPECT_LT(deviation, 2e-13);
+  // The double integration is off the quad one by its round-off: far more.
+  EXPECT_GT(quad.double_deviation[0], 20 * deviation);
+}
+
 TEST(Integrator, RejectsBadOptionsAndTimes) {
   const auto c = attitude::paper_case("test1");
   const auto x0 = vector_of(c.osculating);
@@ -231,12 +397,14 @@ TEST(Comparison, QuadReferenceReportsItsBoundAndConservation) {
   EXPECT_GT(ref.double_deviation[0], 1e3 * ref.error_bound[0]);
   EXPECT_LT(ref.double_deviation[0], 1e-9);
   EXPECT_EQ(r.numerical.size(), 11u);
-  // The automatic choice: quad for short spans, double for the 30-period runs.
+  // The automatic choice: the extended reference, whatever the span.
   o.reference = Reference::automatic;
-  EXPECT_EQ(resolved_reference(o), Reference::quad);
+  EXPECT_EQ(resolved_reference(o), Reference::extended);
   o.periods = 30;
-  EXPECT_EQ(resolved_reference(o), Reference::double_precision);
+  EXPECT_EQ(resolved_reference(o), Reference::extended);
   EXPECT_EQ(parse_reference("quad"), Reference::quad);
+  EXPECT_EQ(parse_reference("extended"), Reference::extended);
+  EXPECT_EQ(parse_reference("auto"), Reference::automatic);
   EXPECT_THROW(parse_reference("single"), std::invalid_argument);
   o.quad_tolerance = -1;
   EXPECT_THROW(integrate_reference(o), std::invalid_argument);

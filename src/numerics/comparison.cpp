@@ -106,10 +106,16 @@ std::vector<AndoyerVectorOf<Quad>> integrate(const Model& m, const std::vector<d
   io.max_phase_per_step = max_phase;
   IntegrationStats stats;
   std::vector<AndoyerVectorOf<T>> states;
-  if constexpr (std::is_same_v<T, long double>)
-    states = integrate_andoyer_split(ExtendedRates(m.equations, m.c.parameters), x0, times, io, &stats);
-  else
+  if constexpr (std::is_same_v<T, long double>) {
+    // The unperturbed rotation: the torque-free rates (κ = 0) at the initial state.
+    AttitudeParameters<double> torque_free = m.c.parameters;
+    torque_free.kappa = 0;
+    const auto omega = ExtendedRates(m.equations, torque_free)(x0);
+    states = integrate_andoyer_split(ExtendedRates(m.equations, m.c.parameters), x0, {omega[0], omega[1], omega[2]},
+                                     times, io, &stats);
+  } else {
     states = integrate_andoyer(InterpretedRates<T>(m.equations, m.c.parameters), x0, times, io, &stats);
+  }
   run.tolerance = tolerance;
   run.max_phase_per_step = max_phase;
   run.steps = stats.accepted;

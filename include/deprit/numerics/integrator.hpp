@@ -92,10 +92,18 @@ T max_step_of(const AndoyerVectorOf<T>& r0, const IntegrationOptions& options) {
 // Controlled RKF 7(8) on the integrated vector y (dy/dt = system(y, t)), landing on each
 // output time, where state(y, t) is the Andoyer state y stands for. A step after which
 // that state leaves the domain is undone and retried with half the step.
+//
+// The time is t_out + τ, t_out the last output time. With compensated_time, τ restarts at
+// each output and sums the steps with Kahan's compensation, so that the steps of an
+// interval add up to it to an ulp of τ: y is advanced by h·(its rate) over each step h, and
+// a rounded running time would make the steps of 30 periods sum to their span only to
+// 10⁻¹⁰ s (3 × 10⁵ roundings of t ~ 4 × 10⁵ s in long double), integrating δ over the wrong
+// span. Without it, τ = t from 0 (integrate_andoyer's established behaviour).
 template <class T, class System, class StateOf>
 std::vector<AndoyerVectorOf<T>> rkf78_landing(const System& system, const StateOf& state, AndoyerVectorOf<T> y,
                                               T max_step, const std::vector<double>& times,
-                                              const IntegrationOptions& options, IntegrationStats* stats) {
+                                              const IntegrationOptions& options, IntegrationStats* stats,
+                                              bool compensated_time) {
   namespace odeint = boost::numeric::odeint;
   using State = AndoyerVectorOf<T>;
   using Stepper = odeint::runge_kutta_fehlberg78<State, T, State, T>;
@@ -106,36 +114,49 @@ std::vector<AndoyerVectorOf<T>> rkf78_landing(const System& system, const StateO
   IntegrationStats& st = stats ? *stats : local;
   std::vector<State> out;
   out.reserve(times.size());
-  T t(0), dt = std::min(T(options.initial_step), max_step);
+  T t_out(0), tau(0), dt = std::min(T(options.initial_step), max_step);
   for (double target_time : times) {
     if (!std::isfinite(target_time)) throw std::invalid_argument("integration times must be finite");
     const T target(target_time);
-    if (target < t) throw std::invalid_argument("integration times must be non-decreasing from 0");
-    while (t < target) {
+    if (target < t_out + tau) throw std::invalid_argument("integration times must be non-decreasing from 0");
+    const T span = target - t_out;
+    T compensation(0);  // Kahan: what the last addition to τ lost
+    while (tau < span) {
       if (st.accepted + st.rejected > options.max_steps) throw std::runtime_error("integration: too many steps");
-      const T attempted = std::min({dt, max_step, T(target - t)});
-      const bool last = attempted == target - t;
+      const T attempted = std::min({dt, max_step, T(span - tau)});
+      const bool last = attempted == span - tau;
       const State before = y;
-      const T t_before = t;
+      T t = t_out + tau;
       T step = attempted;  // try_step advances y and t on success and proposes the next step
       if (stepper.try_step(system, y, t, step) == odeint::success) {
         if (!in_andoyer_domain(state(y, t))) {
           // The error estimate passed but the state left the domain: undo and halve.
           y = before;
-          t = t_before;
           dt = attempted / 2;
           ++st.left_domain;
           continue;
         }
         ++st.accepted;
-        if (last) t = target;  // land exactly on the output time
+        if (last) {
+          tau = span;  // land exactly on the output time
+        } else if (compensated_time) {
+          const T h = attempted - compensation, sum = tau + h;
+          compensation = (sum - tau) - h;
+          tau = sum;
+        } else {
+          tau = t - t_out;
+        }
         dt = last ? std::max(dt, step) : step;
       } else {
         ++st.rejected;
         dt = step;
       }
     }
-    out.push_back(state(y, t));
+    if (compensated_time) {
+      t_out = target;
+      tau = 0;
+    }
+    out.push_back(state(y, t_out + tau));
   }
   return out;
 }
@@ -162,31 +183,36 @@ std::vector<AndoyerVectorOf<T>> integrate_andoyer(const Rates& rates, AndoyerVec
       dsdt.fill(std::numeric_limits<T>::quiet_NaN());
   };
   auto identity = [](const State& s, const T&) -> const State& { return s; };
-  return detail::rkf78_landing(system, identity, x, detail::max_step_of(rates(x), options), times, options, stats);
+  return detail::rkf78_landing(system, identity, x, detail::max_step_of(rates(x), options), times, options, stats,
+                               false);
 }
 
-// The same motion integrated as its departure from the unperturbed rotation:
+// The same motion integrated as its departure from an unperturbed rotation:
 //
 //     x(t) = x₀ + ω t + δ(t),   dδ/dt = rates(x₀ + ω t + δ) − ω,   δ(0) = 0,
 //
-// ω = rates(x₀) on the angles ℓ, μ, ν and 0 on L, M, N. Over 30 periods of test1 μ reaches
-// 7 × 10⁴ rad while μ − μ₀ − ω_μ t stays below 10⁻¹ rad, and M − M₀ below 10⁻⁸: each step
-// rounds δ, not the angle itself, so the round-off that limits integrate_andoyer (an ulp of
-// μ per step, 10⁻¹¹ rad in double, accumulated over 10⁵ steps) falls to an ulp of δ. The
-// phase ω t is formed from t at each evaluation, never accumulated; t restarts from each
-// output time, so the trigonometric arguments carry one rounding of ω t (10⁻¹⁵ rad in long
-// double), which enters the rates multiplied by the small ∂(rate)/∂(angle) of the torque.
-// The stepper, the phase limit and the domain logic are those of integrate_andoyer.
+// ω = (ω_ℓ, ω_μ, ω_ν, 0, 0, 0), e.g. the torque-free rates at x₀ (κ = 0 in (2.9):
+// −n, a₁M₀, −(a₁ − a₃)N₀). Over 30 periods of test1 μ reaches 7 × 10⁴ rad while
+// μ − μ₀ − ω_μ t stays below 0.3 rad and M − M₀ below 10⁻⁸ M: each step rounds δ, not
+// the angle, so the round-off that limits integrate_andoyer (an ulp of μ per step,
+// 10⁻¹¹ rad in double, accumulated over 3 × 10⁵ steps) falls to an ulp of δ. The phase
+// ω t is formed from t at each evaluation, never accumulated, and t restarts from each
+// output time; the trigonometric arguments carry its one rounding (10⁻¹⁵ rad in long
+// double), which enters the rates multiplied by the torque's small ∂(rate)/∂(angle). The
+// closer ω is to the mean motion, the smaller δ and its rounding: the initial rates
+// themselves would do, but at J = 10⁻³ their 1/sin J terms put ω_μ 4 × 10⁻⁴ rad/s off
+// (δμ = 170 rad after 30 periods of test1). The stepper, the phase limit (taken from
+// rates(x₀)) and the domain logic are those of integrate_andoyer.
 template <class Rates, class T>
 std::vector<AndoyerVectorOf<T>> integrate_andoyer_split(const Rates& rates, const AndoyerVectorOf<T>& x0,
+                                                        const std::array<T, 3>& angle_rates,
                                                         const std::vector<double>& times,
                                                         const IntegrationOptions& options = {},
                                                         IntegrationStats* stats = nullptr) {
   using State = AndoyerVectorOf<T>;
   if (!in_andoyer_domain(x0)) throw std::domain_error("initial state outside the Andoyer domain (|L|, |N| < M)");
   detail::check_integration_options(options);
-  const State r0 = rates(x0);
-  const State omega{r0[0], r0[1], r0[2], T(0), T(0), T(0)};
+  const State omega{angle_rates[0], angle_rates[1], angle_rates[2], T(0), T(0), T(0)};
   auto state = [&](const State& delta, const T& t) {
     State x;
     for (std::size_t i = 0; i < 6; ++i) x[i] = x0[i] + (omega[i] * t + delta[i]);
@@ -201,7 +227,8 @@ std::vector<AndoyerVectorOf<T>> integrate_andoyer_split(const Rates& rates, cons
     const State r = rates(x);
     for (std::size_t i = 0; i < 6; ++i) ddelta_dt[i] = r[i] - omega[i];
   };
-  return detail::rkf78_landing(system, state, State{}, detail::max_step_of(r0, options), times, options, stats);
+  return detail::rkf78_landing(system, state, State{}, detail::max_step_of(rates(x0), options), times, options, stats,
+                               true);
 }
 
 }  // namespace deprit

@@ -155,6 +155,19 @@ endif()
 deprit_cli_error(latex_not_a_theory "not a deprit attitude theory" latex --no-pdf
   --theory ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_theory.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad/x.tex)
 
+# Output safety, bounded input, names and messages (docs/reliability.md): one test per case
+# of tests/cli_output_safety.sh, with fault injection by /dev/full, ulimit -f and strace.
+set(DEPRIT_SAFETY_CASES
+  stdout_full_show stdout_full_hamiltonian stdout_full_mean stdout_full_propagate propagate_out_full
+  propagate_out_fsize propagate_out_kill generate_fsize generate_kill generate_cpp_out_foreign latex_fsize
+  one_writer_generate one_writer_compare theory_dev_zero theory_directory theory_too_large times_bad input_checked
+  periods_nan periods_overflow domain latex_injection long_numbers unknown_subcommand)
+foreach(c IN LISTS DEPRIT_SAFETY_CASES)
+  add_test(NAME cli_safety_${c} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_safety.sh $<TARGET_FILE:deprit_cli>
+    ${c} ${CMAKE_CURRENT_BINARY_DIR}/safety/${c} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_safety_${c} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endforeach()
+
 # Every example of every subcommand's --help works when pasted.
 add_test(NAME cli_help_examples COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli>
   -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/help-examples

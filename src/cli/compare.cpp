@@ -4,9 +4,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
+#include <unistd.h>
+
+#include "deprit/io/directory_lock.hpp"
+#include "deprit/io/output_file.hpp"
 
 namespace deprit::cli {
 
@@ -20,22 +24,42 @@ std::string num(double v) {
 }
 
 void write_errors(const fs::path& path, const std::vector<ErrorSample>& e) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "t,delta_mu,delta_nu,delta_lambda,rel_M,rel_L\n";
   for (const auto& x : e)
     f << num(x.t) << ',' << num(x.mu) << ',' << num(x.nu) << ',' << num(x.lambda) << ',' << num(x.M) << ',' << num(x.L)
       << '\n';
-  if (!f) throw std::runtime_error("cannot write " + path.string());
+  write_file_atomically(path, f.str());
 }
 
 void write_numerical(const fs::path& path, const ComparisonResult& r) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "t,ell,mu,nu,L,M,N\n";
   for (const auto& x : r.numerical) {
     for (std::size_t i = 0; i < x.size(); ++i) f << (i ? "," : "") << num(x[i]);
     f << '\n';
   }
-  if (!f) throw std::runtime_error("cannot write " + path.string());
+  write_file_atomically(path, f.str());
+}
+
+// gnuplot writes the PNG under a scratch name; it is copied into place whole, so that a
+// failed or killed gnuplot never leaves a truncated plot over a good one.
+bool run_gnuplot(const fs::path& script, const std::string& text, const fs::path& scratch, const fs::path& png) {
+  write_file_atomically(script, text);
+  std::error_code ignored;
+  const bool ok = std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) == 0 && fs::exists(scratch);
+  if (ok)
+    copy_file_atomically(scratch, png);
+  else
+    std::cerr << "deprit: gnuplot failed on " << script.string() << "\n";
+  fs::remove(scratch, ignored);
+  return ok;
+}
+
+fs::path scratch_png(const fs::path& png) {
+  std::string name = ".";  // appended: GCC 12 misreports -Wrestrict on a + chain
+  name.append(png.stem().string()).append(".gnuplot.png.tmp-").append(std::to_string(::getpid())).append("-0");
+  return png.parent_path() / name;
 }
 
 const char* type_name(Reference t) {
@@ -148,9 +172,9 @@ std::string summary_json(const ComparisonResult& r) {
 
 // Five stacked panels of one CSV of errors, like the paper's Figures 2 and 4.
 void plot_errors(const fs::path& dir, const std::string& stem, const std::string& title, double period) {
-  const fs::path script = dir / (stem + ".gp");
-  std::ofstream g(script);
-  g << "set terminal pngcairo size 1000,1300 font 'Sans,11'\nset output '" << (dir / (stem + ".png")).string() << "'\n"
+  const fs::path script = dir / (stem + ".gp"), png = dir / (stem + ".png"), scratch = scratch_png(png);
+  std::ostringstream g;
+  g << "set terminal pngcairo size 1000,1300 font 'Sans,11'\nset output '" << scratch.string() << "'\n"
     << "set datafile separator ','\nset datafile columnheaders\nset key noenhanced\n"
     << "set multiplot layout 5,1 title '" << title << "'\n"
     << "set grid\nset format y '%.1e'\nset lmargin 14\n";
@@ -163,17 +187,16 @@ void plot_errors(const fs::path& dir, const std::string& stem, const std::string
       << " with lines lw 1 title '" << labels[i] << "'\n";
   }
   g << "unset multiplot\n";
-  g.close();
-  if (std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) != 0)
-    std::cerr << "deprit: gnuplot failed on " << script.string() << "\n";
+  run_gnuplot(script, g.str(), scratch, png);
 }
 
 // Figure 3: the numerical solution against the torque-free rotation, with the least-squares
 // line of λ − λ₀″ that shows its departure from zero.
 void plot_torque_free(const fs::path& dir, const std::string& title, double period) {
-  const fs::path script = dir / "torque_free.gp", csv = dir / "torque_free.csv";
-  std::ofstream g(script);
-  g << "set terminal pngcairo size 1000,1000 font 'Sans,11'\nset output '" << (dir / "torque_free.png").string() << "'\n"
+  const fs::path script = dir / "torque_free.gp", csv = dir / "torque_free.csv", png = dir / "torque_free.png",
+                 scratch = scratch_png(png);
+  std::ostringstream g;
+  g << "set terminal pngcairo size 1000,1000 font 'Sans,11'\nset output '" << scratch.string() << "'\n"
     << "set datafile separator ','\nset datafile columnheaders\nset key noenhanced\nset fit quiet\n"
     << "set fit logfile '/dev/null'\nset multiplot layout 3,1 title '" << title << "'\n"
     << "set grid\nset format y '%.1e'\nset lmargin 14\n";
@@ -192,9 +215,7 @@ void plot_torque_free(const fs::path& dir, const std::string& title, double peri
     }
   }
   g << "unset multiplot\n";
-  g.close();
-  if (std::system(("gnuplot '" + script.string() + "' 2>/dev/null").c_str()) != 0)
-    std::cerr << "deprit: gnuplot failed on " << script.string() << "\n";
+  run_gnuplot(script, g.str(), scratch, png);
 }
 
 void one_order(const CompareCommand& c, bool quiet) {
@@ -203,14 +224,13 @@ void one_order(const CompareCommand& c, bool quiet) {
                         << " reference)...\n";
   const ComparisonResult r = compare_with_integration(c.options);
   const fs::path dir(c.out);
-  fs::create_directories(dir);
   write_errors(dir / "errors_secular.csv", r.secular);
   write_errors(dir / "errors_full.csv", r.full);
   write_numerical(dir / "numerical.csv", r);
   write_errors(dir / "torque_free.csv", r.torque_free);
   const std::string text = summary_text(r);
-  std::ofstream(dir / "summary.txt") << text;
-  std::ofstream(dir / "summary.json") << summary_json(r);
+  write_file_atomically(dir / "summary.txt", text);
+  write_file_atomically(dir / "summary.json", summary_json(r));
   std::cout << text;
   if (on_path("gnuplot")) {
     const std::string what = c.options.case_name + ", order " + std::to_string(c.options.order) + ": analytical - numerical";
@@ -231,8 +251,7 @@ void order_sweep(const CompareCommand& c, bool quiet) {
       last < first || last > 30)
     throw std::invalid_argument("--orders expects A..B with 1 <= A <= B <= 30, got '" + c.orders + "'");
   const fs::path dir(c.out);
-  fs::create_directories(dir);
-  std::ofstream csv(dir / "orders.csv");
+  std::ostringstream csv;
   csv << "order,max_abs_mu,max_abs_nu,max_abs_lambda,max_rel_M,max_rel_L\n";
   std::string table = "order   max|d mu|    max|d nu|    max|d lambda|  max|dM/M|    max|dL/L|   (full theory, " +
                       c.options.case_name + ", " + num(c.options.periods) + " periods)\n";
@@ -251,24 +270,21 @@ void order_sweep(const CompareCommand& c, bool quiet) {
     std::snprintf(line, sizeof line, "%-7d %-12.3e %-12.3e %-14.3e %-12.3e %-12.3e\n", order, e[0], e[1], e[2], e[3], e[4]);
     table += line;
   }
-  csv.close();
+  write_file_atomically(dir / "orders.csv", csv.str());
   table += reference_text(reference);
-  std::ofstream(dir / "orders.txt") << table;
+  write_file_atomically(dir / "orders.txt", table);
   std::cout << table;
   if (on_path("gnuplot")) {
-    std::ofstream g(dir / "orders.gp");
-    g << "set terminal pngcairo size 900,600 font 'Sans,11'\nset output '" << (dir / "orders.png").string() << "'\n"
+    const fs::path png = dir / "orders.png", scratch = scratch_png(png);
+    std::ostringstream g;
+    g << "set terminal pngcairo size 900,600 font 'Sans,11'\nset output '" << scratch.string() << "'\n"
       << "set datafile separator ','\nset datafile columnheaders\nset key noenhanced\nset logscale y\nset grid\n"
       << "set format y '%.0e'\nset xtics 1\n"
       << "set title 'Maximum error of the full theory against the order (" << c.options.case_name << ", "
       << num(c.options.periods) << " periods)'\nset xlabel 'order of the theory'\nset ylabel 'max |analytical - numerical|'\n"
       << "plot for [i=2:6] '" << (dir / "orders.csv").string() << "' using 1:i with linespoints lw 2 title "
       << "columnheader(i)\n";
-    g.close();
-    if (std::system(("gnuplot '" + (dir / "orders.gp").string() + "' 2>/dev/null").c_str()) != 0)
-      std::cerr << "deprit: gnuplot failed on orders.gp\n";
-    else
-      std::cout << "plot: " << (dir / "orders.png").string() << "\n";
+    if (run_gnuplot(dir / "orders.gp", g.str(), scratch, png)) std::cout << "plot: " << png.string() << "\n";
   }
 }
 }  // namespace
@@ -280,6 +296,9 @@ bool on_path(const std::string& program) {
 void run_compare(const CompareCommand& command, bool quiet) {
   CompareCommand c = command;
   c.options.reference = parse_reference(c.reference);
+  // Before the integration, which may take minutes: one writer per output directory.
+  const DirectoryLock lock(c.out);
+  remove_stale_temporaries(c.out);
   if (c.orders.empty())
     one_order(c, quiet);
   else

@@ -123,9 +123,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   const auto& info = deprit::parallel_info();
   std::printf("deprit pool: %zu cores, %zu threads%s; probe %.0f us (host speed %.2f of the reference), "
-              "two-thread scaling %.2f, region %.1f us (worker spinning) / %.1f us (asleep)\n",
+              "two-thread scaling %.2f (CPU time, %d trials together), region %.1f us (worker spinning) / %.1f us (asleep)\n",
               info.cores, info.threads, info.forced ? " (DEPRIT_THREADS)" : "", info.probe_ns / 1e3,
-              deprit::host_speed(), info.scaling, info.dispatch_ns / 1e3, info.wake_ns / 1e3);
+              deprit::host_speed(), info.scaling, info.scaling_trials, info.dispatch_ns / 1e3, info.wake_ns / 1e3);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 }

@@ -44,6 +44,11 @@ std::vector<Rational> first_column(int n) {  // T[n][0]
 }
 }  // namespace
 
+std::size_t Triangle::parallel_diagonal_pairs() {
+  static const std::size_t n = parallel_min_units(15);
+  return n;
+}
+
 Triangle::Triangle(const PhaseSpace& space, const std::vector<Series>& W, int horizon, FirstBracket first_bracket,
                    std::size_t threads)
     : space_(space),
@@ -103,7 +108,7 @@ void Triangle::extend(Series input) {
 
 void Triangle::extend_whole(int n) {
   Diagonal& d = diagonals_.back();
-  // A thread costs tens of microseconds: only diagonals of many term pairs get more.
+  // Only diagonals of many term pairs get more threads.
   std::size_t pairs = 0;
   for (int i = 1; i <= n; ++i)
     for (int k = 0; k <= n - i && static_cast<std::size_t>(k) < known(); ++k) {
@@ -115,7 +120,7 @@ void Triangle::extend_whole(int n) {
                generator(static_cast<std::size_t>(k)).series().size();
     }
   std::vector<Series> sums(static_cast<std::size_t>(n), Series(space_.symbols()));  // entry i at i − 1
-  parallel_for(sums.size(), pairs < kParallelDiagonalPairs ? 1 : threads_, [&](std::size_t k) {
+  parallel_for(sums.size(), pairs < parallel_diagonal_pairs() ? 1 : threads_, [&](std::size_t k) {
     const int i = static_cast<int>(k) + 1;
     sums[k] = brackets(i, n - i);
   });
@@ -154,7 +159,7 @@ void Triangle::extend_combinations(int n, const std::vector<Weights>& needed, co
     pairs += largest * generator(static_cast<std::size_t>(k)).series().size();
   }
   std::vector<Series> values(needed.size(), Series(space_.symbols()));
-  parallel_for(values.size(), pairs < kParallelDiagonalPairs ? 1 : threads_,
+  parallel_for(values.size(), pairs < parallel_diagonal_pairs() ? 1 : threads_,
                [&](std::size_t c) { values[c] = combination_value(n, needed[c], input); });
   Diagonal& d = diagonals_.back();
   for (std::size_t c = 0; c < needed.size(); ++c) d.combinations.push_back({needed[c], Gradient(std::move(values[c]), space_)});

@@ -32,7 +32,9 @@ Rational choose(int n, int k);
 // `first_bracket` gives {ξ, W} and the entry T[0][0] itself is never used as a series.
 class Triangle {
  public:
-  static constexpr std::size_t kParallelDiagonalPairs = 1u << 16;
+  // The fewest term pairs of a diagonal's brackets (about 15 ns each on the reference host)
+  // that pay for a parallel region on this host (deprit::parallel_min_units).
+  static std::size_t parallel_diagonal_pairs();
   static constexpr std::size_t kMaxCombinations = 2;
   using FirstBracket = std::function<Series(const Gradient& W)>;
   // W: the generator terms, which may grow between diagonals (the normal form appends

@@ -289,7 +289,11 @@ const Series& Gradient::dp(std::size_t pair) const {
 }
 
 // Below this many terms to differentiate a second thread costs more than it saves.
-constexpr std::size_t kParallelDerivativeTerms = 1u << 14;
+// (About 60 ns a term on the reference host, against the region cost measured by the pool.)
+static std::size_t parallel_derivative_terms() {
+  static const std::size_t n = parallel_min_units(61);
+  return n;
+}
 
 Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& space) {
   // Each bracket contributes factor (∂f/∂q ∂g/∂p − ∂f/∂p ∂g/∂q) for every canonical pair; a
@@ -303,7 +307,7 @@ Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& spa
     jobs.erase(std::unique(jobs.begin(), jobs.end()), jobs.end());
     std::size_t terms = 0;
     for (const auto& [g, k] : jobs) terms += g->series().size();
-    parallel_for(jobs.size(), terms < kParallelDerivativeTerms ? 1 : hardware_threads(),
+    parallel_for(jobs.size(), terms < parallel_derivative_terms() ? 1 : hardware_threads(),
                  [&](std::size_t j) { derivative(*jobs[j].first, jobs[j].second); });
   };
   std::vector<Derivative> angle_derivatives, momentum_derivatives;

@@ -10,7 +10,10 @@
 #include "deprit/kernel/parallel.hpp"
 
 #include <chrono>
+#include <array>
 #include <condition_variable>
+#include <ctime>
+#include <sched.h>
 #include <cstdlib>
 #include <mutex>
 #include <numeric>
@@ -29,7 +32,8 @@ namespace deprit {
 
 namespace detail {
 // The probe's time on the reference host (AMD EPYC 2.6 GHz of docs/performance.md).
-constexpr double kReferenceProbeNs = 300000;
+constexpr std::size_t kProbeIterations = 1u << 14;
+constexpr double kReferenceProbeNs = 260000;
 
 std::uint64_t probe_rational_loop(std::size_t iterations) {
   // x ← x + 1/k in lowest terms, restarted when the denominator would pass 2^31: the
@@ -93,8 +97,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ns_since(Clock::time_point t0) { return std::chrono::duration<double, std::nano>(Clock::now() - t0).count(); }
 
-// Spins of a worker that found nothing to do, before it sleeps (about 20-50 µs).
-constexpr int kSpins = 4000;
+// How long a worker that found nothing to do spins before it sleeps.
+constexpr double kSpinNs = 30e3;
 // Below this throughput of two threads over one (the probe), the host's second thread does
 // not pay (a busy or hyper-threaded sibling) and the pool runs everything on the caller.
 constexpr double kMinScaling = 1.2;
@@ -135,7 +139,12 @@ class Pool {
 
  private:
   Pool() {
-    info_.cores = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+    // The cores this process may run on (taskset, cgroups' cpusets), not only the machine's.
+    std::size_t cores = std::thread::hardware_concurrency();
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) cores = std::min<std::size_t>(cores, static_cast<std::size_t>(CPU_COUNT(&set)));
+    info_.cores = std::clamp<std::size_t>(cores, 1, 8);
     std::size_t want = info_.cores;
     if (const char* env = std::getenv("DEPRIT_THREADS"); env && *env) {
       char* end = nullptr;
@@ -147,7 +156,7 @@ class Pool {
     }
     start(want);
     probe();
-    if (!info_.forced && want > 1 && info_.scaling > 0 && info_.scaling < kMinScaling) stop();
+    if (!info_.forced && want > 1 && info_.scaling_trials >= 3 && info_.scaling < kMinScaling) stop();
     info_.threads = workers_.size() + 1;
   }
 
@@ -165,11 +174,16 @@ class Pool {
     stop_ = false;
   }
 
-  // The threads' scaling on a fixed job (probe_workload), and the cost of an empty region.
+  // The host's speed and the threads' scaling on a fixed job (the rational loop of
+  // probe_rational_loop: scalar integer work, which other processes' use of the caches does
+  // not slow down), and the cost of a region.
+  //
+  // The scaling is judged on each job's own CPU time (CLOCK_THREAD_CPUTIME_ID) in trials
+  // where the two jobs really ran at the same time: then other processes on the host, which
+  // delay a thread without slowing it, do not count, while a second thread that shares the
+  // core (a hyper-threaded sibling) shows as a longer CPU time. Two threads are dropped only
+  // if every one of at least three such trials says they do not pay.
   void probe() {
-    constexpr std::size_t kWords = 1u << 17;  // 1 MiB each
-    std::vector<std::vector<std::uint64_t>> tables(2, std::vector<std::uint64_t>(kWords));
-    for (auto& t : tables) std::iota(t.begin(), t.end(), std::uint64_t{1});
     std::atomic<std::uint64_t> sink{0};
     auto region = [&](std::size_t jobs, auto&& job) {
       std::vector<std::exception_ptr> errors(jobs);
@@ -182,26 +196,44 @@ class Pool {
       r.errors = errors.data();
       run(r);
     };
-    constexpr std::size_t kRounds = 12;  // about 0.2-0.4 ms a job
-    double alone = 1e300, both = 1e300;
+    auto cpu_now = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+    };
+    constexpr std::size_t kIterations = kProbeIterations;  // about 0.3 ms on the reference host
+    double alone = 1e300, best_scaling = 0;
+    int together = 0;
     for (int trial = 0; trial < 6; ++trial) {
-      auto t0 = Clock::now();
-      sink += probe_workload(kRounds, tables[0].data(), kWords);
-      alone = std::min(alone, ns_since(t0));
+      const double c0 = cpu_now();
+      sink += probe_rational_loop(kIterations);
+      alone = std::min(alone, cpu_now() - c0);
       if (workers_.empty()) {
         if (trial >= 2) break;
         continue;
       }
-      t0 = Clock::now();
-      region(2, [&](std::size_t k) { sink += probe_workload(kRounds, tables[k].data(), kWords); });
-      both = std::min(both, ns_since(t0));
-      if (2 * alone / both >= 1.6 && trial >= 1) break;
+      std::array<double, 2> cpu{}, begin{}, end{};
+      const auto t0 = Clock::now();
+      region(2, [&](std::size_t k) {
+        begin[k] = ns_since(t0);
+        const double c = cpu_now();
+        sink += probe_rational_loop(kIterations);
+        cpu[k] = cpu_now() - c;
+        end[k] = ns_since(t0);
+      });
+      const double overlap = std::min(end[0], end[1]) - std::max(begin[0], begin[1]);
+      if (overlap > 0.8 * std::max(end[0] - begin[0], end[1] - begin[1])) {
+        ++together;
+        best_scaling = std::max(best_scaling, 2 * alone / std::max(cpu[0], cpu[1]));
+      }
+      if (trial >= 2 && (best_scaling >= kMinScaling || together == 0)) break;
     }
     info_.probe_ns = alone;
     if (workers_.empty()) return;
-    info_.scaling = 2 * alone / both;
+    info_.scaling = together > 0 ? best_scaling : 0;  // 0: never seen running together
+    info_.scaling_trials = together;
     // The cost of a region that a worker joins: two jobs that wait for each other (at most
-    // 2 ms), so that the region lasts until the second thread has taken its job; with the
+    // 1 ms), so that the region lasts until the second thread has taken its job; with the
     // worker spinning (regions back to back), then asleep.
     auto rendezvous = [&] {
       std::atomic<int> arrived{0};
@@ -209,14 +241,14 @@ class Pool {
       region(2, [&](std::size_t) {
         arrived.fetch_add(1);
         const auto start = Clock::now();
-        while (arrived.load() < 2 && ns_since(start) < 2e6) DEPRIT_PAUSE();
+        while (arrived.load() < 2 && ns_since(start) < 1e6) DEPRIT_PAUSE();
       });
       return ns_since(t0);
     };
     double hot = 1e300, cold = 1e300;
-    for (int trial = 0; trial < 8; ++trial) hot = std::min(hot, rendezvous());
-    for (int trial = 0; trial < 3; ++trial) {
-      std::this_thread::sleep_for(std::chrono::microseconds(300));
+    for (int trial = 0; trial < 4; ++trial) hot = std::min(hot, rendezvous());
+    for (int trial = 0; trial < 2; ++trial) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
       cold = std::min(cold, rendezvous());
     }
     info_.dispatch_ns = hot;
@@ -257,7 +289,11 @@ class Pool {
       if (stop_) return;
       const std::uint64_t seen = epoch_.load(std::memory_order_relaxed);
       lock.unlock();
-      for (int i = 0; i < kSpins && epoch_.load(std::memory_order_acquire) == seen; ++i) DEPRIT_PAUSE();
+      const auto t0 = Clock::now();
+      for (int i = 1; epoch_.load(std::memory_order_acquire) == seen; ++i) {
+        DEPRIT_PAUSE();
+        if (i % 64 == 0 && ns_since(t0) > kSpinNs) break;
+      }
       lock.lock();
       work_cv_.wait(lock, [&] { return stop_ || epoch_.load(std::memory_order_relaxed) != seen; });
     }
@@ -284,11 +320,21 @@ std::size_t hardware_threads() {
 }
 ParallelStats parallel_stats() { return detail::Pool::get().stats(); }
 
-bool parallel_pays(double work_ns) {
-  // A second thread saves about half the work and costs a region: worth it when the half
-  // is several regions' cost (the wake-up varies, and the split is never even).
+namespace {
+// The cost of a region as the thresholds count it: the measured wake-up of a sleeping
+// worker, within bounds (on a loaded host the probe's worker may not run within its 2 ms,
+// and a region costs its caller only the post, about a microsecond, when no worker comes:
+// the caller then runs every job itself).
+double region_cost_ns() {
   const ParallelInfo& info = parallel_info();
-  return info.threads > 1 && work_ns > 8 * std::max(info.wake_ns, 2000.0);
+  return std::clamp(info.wake_ns, 5e3, 50e3);
+}
+}  // namespace
+
+bool parallel_pays(double work_ns) {
+  // A second thread saves at most half the work and costs a region, its accumulators and
+  // their merge: worth it when the work is many regions' cost.
+  return parallel_info().threads > 1 && work_ns > 20 * region_cost_ns();
 }
 
 double host_speed() {
@@ -297,10 +343,9 @@ double host_speed() {
 }
 
 std::size_t parallel_min_units(double reference_ns_per_unit) {
-  const ParallelInfo& info = parallel_info();
-  if (info.threads <= 1) return SIZE_MAX;
+  if (parallel_info().threads <= 1) return SIZE_MAX;
   const double ns = reference_ns_per_unit * host_speed();
-  return static_cast<std::size_t>(8 * std::max(info.wake_ns, 2000.0) / ns) + 1;
+  return static_cast<std::size_t>(20 * region_cost_ns() / ns) + 1;
 }
 
 }  // namespace deprit

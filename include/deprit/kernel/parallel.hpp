@@ -22,11 +22,13 @@ namespace deprit {
 
 // What the pool measured when it started (see hardware_threads()).
 struct ParallelInfo {
-  std::size_t cores = 1;         // std::thread::hardware_concurrency(), clamped to [1, 8]
+  std::size_t cores = 1;         // the processors this process may use (affinity), in [1, 8]
   std::size_t threads = 1;       // the threads deprit uses, the caller's among them
   bool forced = false;           // set by DEPRIT_THREADS
-  double scaling = 0;            // throughput of two threads over one on the probe (0: not measured)
-  double probe_ns = 0;           // one probe job alone
+  double scaling = 0;            // two threads' throughput over one's on the probe, from each job's
+                                 // CPU time in trials where both ran at once (0: never seen)
+  int scaling_trials = 0;        // the trials in which both ran at once
+  double probe_ns = 0;           // the probe job alone, CPU time (the rational loop, 2^14 steps)
   double dispatch_ns = 0;        // a region of two jobs that a spinning worker joins
   double wake_ns = 0;            // the same with the worker asleep (the usual case)
 };
@@ -83,12 +85,13 @@ struct ParallelRegion {
 // started has finished.
 void run_region(ParallelRegion& region);
 
-// A fixed workload for the pool's start-up probe and the calibration benchmark: `rounds`
-// passes of a scalar exact-rational loop (64-bit gcd normalisation, as in Rational) and of a
-// dependent random walk over a 1 MiB table (memory latency). Returns a checksum.
-std::uint64_t probe_workload(std::size_t rounds, std::uint64_t* table, std::size_t table_words);
+// Fixed workloads for the pool's start-up probe and the calibration benchmark, returning a
+// checksum: a scalar exact-rational loop (x ← x + 1/k in lowest terms, the 64-bit binary gcd
+// of Rational's fast path), a dependent random walk with updates over a table of
+// `table_words` (a power of two; memory latency), and `rounds` of 2000 steps of each.
 std::uint64_t probe_rational_loop(std::size_t iterations);
 std::uint64_t probe_hash_walk(std::size_t steps, std::uint64_t* table, std::size_t table_words);
+std::uint64_t probe_workload(std::size_t rounds, std::uint64_t* table, std::size_t table_words);
 }  // namespace detail
 
 // Runs job(k) for k = 0 … jobs − 1 on up to `threads` threads, the caller's among them, each

@@ -20,6 +20,8 @@ find_package(GMP REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+# toml++ (libtomlplusplus-dev), header-only, for the model files; only src/io/model_file.cpp includes it.
+find_path(TOMLPLUSPLUS_INCLUDE_DIR toml++/toml.h REQUIRED)
 
 add_library(deprit_warnings INTERFACE)
 target_compile_options(deprit_warnings INTERFACE -Wall -Wextra -Wpedantic
@@ -49,6 +51,7 @@ add_library(deprit
   src/io/latex.cpp
   src/io/circle_polynomial.cpp
   src/io/expression.cpp
+  src/io/model_file.cpp
   src/io/output_file.cpp
   src/io/directory_lock.cpp
   src/io/input_file.cpp
@@ -69,6 +72,7 @@ target_include_directories(deprit PUBLIC
 # boost::multiprecision::float128, GCC's __float128, whose functions are in libquadmath.
 target_link_libraries(deprit PUBLIC GMP::gmpxx Boost::headers quadmath PRIVATE $<BUILD_INTERFACE:deprit_warnings>)
 target_link_libraries(deprit PUBLIC Eigen3::Eigen)
+target_include_directories(deprit SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 
 add_executable(deprit_cli src/cli/main.cpp src/cli/compare.cpp)
 set_target_properties(deprit_cli PROPERTIES OUTPUT_NAME deprit)

@@ -64,6 +64,7 @@ endforeach()
 foreach(t test_latex test_theory_document)
   target_compile_definitions(${t} PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")
 endforeach()
+target_compile_definitions(test_model_file PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 add_executable(test_propagator test_propagator.cpp)
 target_compile_definitions(test_propagator PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")

@@ -1,6 +1,5 @@
-// The model-file reader: each kind of error at its file:line:column, and the shipped
-// models read back to the problems they describe (models/attitude.toml to exactly the
-// built-in attitude theory, byte for byte, at orders 4 and 8).
+// The model-file reader: a valid model, and each kind of error at its file:line:column
+// (the shipped models are tested in test_models.cpp).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,13 +8,10 @@
 
 #include "deprit/io/json.hpp"
 #include "deprit/io/model_file.hpp"
-#include "deprit/model/theory.hpp"
 
 namespace {
 using namespace deprit;
 namespace fs = std::filesystem;
-
-const std::string kModels = DEPRIT_MODELS_DIR;
 
 // A small valid model, line by line, for the error tests to break.
 const char* const kBase = R"(format = "deprit-model-1"
@@ -177,51 +173,5 @@ TEST_F(ModelFile, TheNotation) {
 }
 
 TEST_F(ModelFile, MissingFile) { EXPECT_THROW(read_model_file((dir_ / "absent.toml").string()), std::runtime_error); }
-
-// --- The shipped models ----------------------------------------------------------------------
-
-std::string generic_json(const Problem& p, int order, const std::string& gauge) {
-  const Theory t = build_theory(p, order, {}, true, gauge);
-  return write_series_json({t.symbols, named_series(t), {{"order", std::to_string(order)}, {"gauge", gauge}}});
-}
-
-std::string builtin_json(int order, Gauge gauge) {
-  const attitude::Theory t = attitude::build_theory(order, gauge, {}, true);
-  return write_series_json(
-      {t.symbols, attitude::named_series(t), {{"order", std::to_string(order)}, {"gauge", to_string(gauge)}}});
-}
-
-TEST(ShippedModels, AttitudeFileIsThePapersProblem) {
-  const Problem p = read_model_file(kModels + "/attitude.toml");
-  EXPECT_EQ(*p.symbols, *attitude::symbol_set());
-  const auto H = attitude::ordered_hamiltonian(p.symbols);
-  ASSERT_EQ(p.hamiltonian.size(), 3u);
-  for (std::size_t m = 0; m < 3; ++m) EXPECT_TRUE(p.hamiltonian[m] == H[m]) << "H_" << m;
-  EXPECT_EQ(p.gauges, (std::vector<std::string>{"zero-mean", "paper"}));
-  for (int stage = 0; stage <= 2; ++stage) {
-    const LatexNotation a = p.latex_notation(stage), b = attitude::latex_notation(stage);
-    EXPECT_EQ(a.names, b.names) << stage;
-    EXPECT_EQ(a.circle_angles, b.circle_angles) << stage;
-    EXPECT_EQ(a.factor_order, b.factor_order) << stage;
-  }
-}
-
-TEST(ShippedModels, AttitudeFileGivesTheBuiltInTheoryAtOrder4InBothGauges) {
-  const Problem p = read_model_file(kModels + "/attitude.toml");
-  EXPECT_EQ(generic_json(p, 4, "zero-mean"), builtin_json(4, Gauge::zero_mean));
-  EXPECT_EQ(generic_json(p, 4, "paper"), builtin_json(4, Gauge::paper));
-}
-
-TEST(ShippedModels, AttitudeFileGivesTheBuiltInTheoryAtOrder8) {
-  const Problem p = read_model_file(kModels + "/attitude.toml");
-  EXPECT_EQ(generic_json(p, 8, "zero-mean"), builtin_json(8, Gauge::zero_mean));
-}
-
-TEST(ShippedModels, PendulumIsTruncatedAtOrder16) {
-  const Problem p = read_model_file(kModels + "/pendulum.toml");
-  EXPECT_FALSE(p.complete);
-  EXPECT_EQ(p.hamiltonian.size(), 17u);
-  EXPECT_THROW(build_theory(p, 17), std::invalid_argument);
-}
 
 }  // namespace

@@ -232,6 +232,28 @@ TEST(JsonWrite, RefusesNamesTheReaderWouldRefuse) {
   EXPECT_THROW(write_series_json(SeriesDocument{SymbolSet::make({"x"}, {"a}"}), {}}), std::invalid_argument);
 }
 
+// sI^60 sJ^60 is 961 terms of the normal form in 60 bytes: half a megabyte of such terms
+// once took 1.3 GB and 28 s. Refused before a term is built; a modest expansion is fine.
+TEST(JsonRead, ExpansionByTheNormalFormStaysInProportion) {
+  auto document = [](int power, int count) {
+    std::string terms;
+    for (int k = 0; k < count; ++k) {
+      if (k) terms += ", ";
+      terms += "[\"1\", [" + std::to_string(k % 200 - 100) + ", 0, " + std::to_string(power) + ", 0, " +
+               std::to_string(power) + "], \"cos\", [" + std::to_string(k / 200) + "]]";
+    }
+    return "{\"format\": \"deprit-series-1\", \"symbols\": [\"M\", \"cI\", \"sI\", \"cJ\", \"sJ\"], \"angles\": [\"t\"], "
+           "\"circle_pairs\": [[\"cI\", \"sI\"], [\"cJ\", \"sJ\"]], \"series\": {\"f\": [" + terms + "]}}";
+  };
+  try {
+    read_series_json(document(60, 10000));
+    FAIL() << "accepted";
+  } catch (const ParseError& e) {
+    EXPECT_NE(e.message().find("expand to more than 16 terms per term written"), std::string::npos) << e.message();
+  }
+  EXPECT_EQ(read_series_json(document(2, 1000)).find("f")->size(), 4000u);  // (1 - cI^2)(1 - cJ^2)
+}
+
 // A number in a message is shortened: a hostile file must not make a 5000-character line.
 TEST(JsonRead, LongNumbersAreShortenedInMessages) {
   const std::string digits(5000, '9');

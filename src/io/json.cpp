@@ -625,6 +625,7 @@ class DocumentReader {
     while (lex_.next_element(first)) {
       term_at.push_back(lex_.pos());
       terms.push_back(read_term(lex_.pos(), *symbols));
+      limit_expansion(terms.back(), *symbols, term_at.back());
     }
     const std::size_t end = lex_.pos();
     Series s = build(symbols, terms, term_at, at);
@@ -649,6 +650,27 @@ class DocumentReader {
       }
       fail(series_at, std::string("invalid series: ") + whole.what());
     }
+  }
+
+  // The normal form rewrites sin^e (e >= 2) of a circle pair as a polynomial in cos: e/2 + 1
+  // terms, multiplied over the pairs, so that a few bytes (sI^60 sJ^60) can stand for a
+  // thousand terms. A document may expand to at most kExpansion terms per term it writes
+  // (plus kExpansionSlack for small hand-written ones), counted before any is built: memory
+  // stays in proportion to the file (a canonical document, as the writer writes it, does
+  // not expand at all).
+  static constexpr std::size_t kExpansion = 16, kExpansionSlack = 1 << 16;
+  void limit_expansion(const TermSpec& t, const SymbolSet& symbols, std::size_t at) {
+    std::size_t factor = 1;
+    for (const CirclePair& p : symbols.circle_pairs()) {
+      const int e = t.exponents[p.sin_index];
+      if (e >= 2) factor = std::min<std::size_t>(factor * static_cast<std::size_t>(e / 2 + 1), std::size_t(1) << 40);
+    }
+    ++input_terms_;
+    expanded_terms_ += factor;
+    if (expanded_terms_ > kExpansion * input_terms_ + kExpansionSlack)
+      fail(at, "the powers of sines in this document expand to more than " + std::to_string(kExpansion) +
+                   " terms per term written (" + std::to_string(expanded_terms_) + " terms from " +
+                   std::to_string(input_terms_) + "); write them reduced, as the writer does");
   }
 
   // Input the kernel refuses (domain, range, overflow errors) — not resource exhaustion,
@@ -743,6 +765,7 @@ class DocumentReader {
   }
 
   Lexer& lex_;
+  std::size_t input_terms_ = 0, expanded_terms_ = 0;
 };
 
 // --- Writing ---------------------------------------------------------------------------

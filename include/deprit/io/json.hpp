@@ -45,7 +45,10 @@
 //  * Each series is built through the canonicalising Series constructor: repeated keys
 //    merge, sin/cos arguments are brought to the canonical sign, sin(0) vanishes and
 //    circle monomials are reduced. A term the kernel rejects (e.g. a negative power of a
-//    circle cosine) is an error located at that term.
+//    circle cosine) is an error located at that term. The reduction of sin^e (e >= 2)
+//    makes several terms of one; a document whose terms would expand to more than 16 per
+//    term written (plus 65536) is refused before any is built, at the term that passes
+//    the bound, so that memory stays in proportion to the file.
 //  * Strict JSON (RFC 8259): no comments, no trailing commas, strings must be valid UTF-8
 //    without raw control characters; a leading UTF-8 byte-order mark is skipped. Nesting
 //    deeper than 128 levels is rejected so hostile input cannot exhaust the stack.

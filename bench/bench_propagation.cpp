@@ -7,7 +7,9 @@
 //  * the 3000-sample ephemeris over 30 orbital periods: the theory (mean elements included)
 //    against Odeint's dense-output Dormand–Prince 5(4) and against the project's RKF78 landing
 //    on each output time (integrate_andoyer), both on the straight-line equations of motion;
-//  * one state at one epoch (17.3 periods) by integrating to it.
+//  * one state at one epoch (17.3 periods) by integrating to it;
+//  * deprit compare's reference integrations over the same 30 periods: double, extended
+//    (alone, and with its check run as compare runs them), and quad over one period.
 // Every result is measured against a reference integration — RKF78 with the state and the
 // time in long double (the equations of motion in double), tolerance 1e-15, at most 0.25 rad
 // of 2μ per step — and the accuracies are printed first; the dense-output tolerance is
@@ -29,6 +31,7 @@
 
 #include "deprit/io/json.hpp"
 #include "deprit/model/cases.hpp"
+#include "deprit/numerics/comparison.hpp"
 #include "deprit/numerics/integrator.hpp"
 #include "deprit/numerics/propagator.hpp"
 #include "deprit/numerics/theory_evaluator.hpp"
@@ -314,6 +317,39 @@ void BM_epoch_rkf78(benchmark::State& state) {
   accuracy(state, s.landing_epoch);
 }
 
+// ---- the reference integrations of deprit compare ----
+// Each as compare runs it (integrate_case: the engine's rates, the case at the GM of
+// docs/numerics.md's tables, 3000 samples), over the same 30 periods; quad over one period
+// only (its cost is linear in the span: 30 times this is its 30-period figure).
+
+ComparisonOptions reference_options(double periods) {
+  ComparisonOptions o;
+  o.case_name = "test1";
+  o.gm = 398600.4418;
+  o.periods = periods;
+  o.samples = static_cast<int>(100 * periods);
+  return o;
+}
+
+void reference_run(benchmark::State& state, Reference type, double periods) {
+  const ComparisonOptions o = reference_options(periods);
+  IntegrationRun run;
+  for (auto _ : state) benchmark::DoNotOptimize(integrate_case(o, type, &run));
+  state.counters["steps"] = static_cast<double>(run.steps);
+  state.counters["periods"] = periods;
+}
+void BM_reference_double(benchmark::State& state) { reference_run(state, Reference::double_precision, kPeriods); }
+void BM_reference_extended(benchmark::State& state) { reference_run(state, Reference::extended, kPeriods); }
+void BM_reference_quad_1P(benchmark::State& state) { reference_run(state, Reference::quad, 1); }
+// What deprit compare integrates: the extended reference and its check run, concurrently.
+void BM_reference_extended_with_check(benchmark::State& state) {
+  const ComparisonOptions o = reference_options(kPeriods);
+  for (auto _ : state) {
+    const ReferenceIntegration r = integrate_reference(o);
+    state.counters["bound_mu"] = r.error_bound[0];
+  }
+}
+
 // The equations of motion once, as the integrators call them.
 void BM_rates(benchmark::State& state) {
   const auto& s = setup();
@@ -392,11 +428,15 @@ void print_ratios(const Collector& c) {
   ratio("one epoch: dopri5 to it / one state, order 8", "epoch/dopri5", "state/compiled8");
   ratio("one epoch: dopri5 to it / mean elements + state, order 4", "epoch/dopri5", "epoch/theory_from_scratch");
   ratio("one epoch: RKF78 to it / one state, order 4", "epoch/rkf78", "state/compiled4");
+  ratio("30 periods: double reference / extended reference", "reference/double_30P", "reference/extended_30P");
+  if (t("reference/quad_1P") > 0 && t("reference/extended_30P") > 0)
+    std::printf("  %-62s %10.3g  (30 x reference/quad_1P / reference/extended_30P)\n",
+                "30 periods: quad reference / extended reference", 30 * t("reference/quad_1P") / t("reference/extended_30P"));
 }
 
 template <class F>
-void add(const char* name, F f, benchmark::TimeUnit unit) {
-  benchmark::RegisterBenchmark(name, f)->Unit(unit)->UseRealTime();
+benchmark::internal::Benchmark* add(const char* name, F f, benchmark::TimeUnit unit) {
+  return benchmark::RegisterBenchmark(name, f)->Unit(unit)->UseRealTime();
 }
 }  // namespace
 
@@ -406,6 +446,7 @@ int main(int argc, char** argv) {
   using benchmark::kMicrosecond;
   using benchmark::kMillisecond;
   using benchmark::kNanosecond;
+  using benchmark::kSecond;
   add("state/compiled4", BM_state<Variant::compiled4>, kNanosecond);
   add("state/tables4", BM_state<Variant::tables4>, kNanosecond);
   add("state/interpreted4", BM_state<Variant::interpreted4>, kNanosecond);
@@ -424,6 +465,11 @@ int main(int argc, char** argv) {
   add("epoch/dopri5", BM_epoch_dopri5, kMillisecond);
   add("epoch/rkf78", BM_epoch_rkf78, kMillisecond);
   add("rates", BM_rates, kNanosecond);
+  // Seconds each: one iteration per repetition.
+  add("reference/double_30P", BM_reference_double, kSecond)->Iterations(1);
+  add("reference/extended_30P", BM_reference_extended, kSecond)->Iterations(1);
+  add("reference/extended_with_check_30P", BM_reference_extended_with_check, kSecond)->Iterations(1);
+  add("reference/quad_1P", BM_reference_quad_1P, kSecond)->Iterations(1);
   print_accuracy(setup());
   Collector collector;
   benchmark::RunSpecifiedBenchmarks(&collector);

@@ -123,6 +123,12 @@ add_test(NAME cli_compare_reference_quad COMMAND deprit_cli --quiet compare --ca
   --samples 20 --reference quad --out ${CMAKE_CURRENT_BINARY_DIR}/compare-quad)
 set_tests_properties(cli_compare_reference_quad PROPERTIES PASS_REGULAR_EXPRESSION
   "reference integration: quad \\(float128\\), tolerance 1e-20.*error bound \\(max \\|reference - check\\|\\): mu [0-9]\\.[0-9]+e-(1[6-9]|2[0-9]).*double - reference")
+# The default (extended) reference over 30 periods of test1: its error bound in μ at most
+# 10⁻¹² rad, the order-6 theory's error below 10⁻⁹, within 60 s. Slow: the sanitizer build
+# skips it.
+add_test(NAME cli_compare_reference_30_periods COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli>
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compare-30 -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_reference_30.cmake)
+set_tests_properties(cli_compare_reference_30_periods PROPERTIES LABELS slow TIMEOUT 60)
 deprit_cli_error(show_unknown_series "no series" show no_such_series --theory ${PROJECT_SOURCE_DIR}/series/order-4/theory.json)
 deprit_cli_error(show_missing_file "cannot" show n_mu --theory ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.json)
 deprit_cli_error(show_malformed_file "malformed.json:2:" show n_mu --theory ${CMAKE_CURRENT_SOURCE_DIR}/data/malformed.json)

@@ -115,6 +115,17 @@ std::string reference_json(const ReferenceIntegration& r) {
   return s + "}";
 }
 
+// How far the full theory's largest error stands above the reference's own error bound,
+// per angle (μ, ν, λ): where it is large, the error curves are the theory's.
+std::array<double, 3> theory_over_bound(const ComparisonResult& r) {
+  std::array<double, 3> q{};
+  for (std::size_t i = 0; i < 3; ++i) q[i] = r.full_summary.max_abs[i] / r.reference.error_bound[i];
+  return q;
+}
+
+// A ratio over a bound of 0 is infinite: null in JSON.
+std::string finite_or_null(double v) { return std::isfinite(v) ? num(v) : "null"; }
+
 std::string summary_text(const ComparisonResult& r) {
   const auto& o = r.options;
   std::string s = "deprit compare: " + o.case_name + ", order " + std::to_string(o.order) + ", " + num(o.periods) +
@@ -146,6 +157,13 @@ std::string summary_text(const ComparisonResult& r) {
   s += "(angles in rad, drifts in rad per orbital period; M and L relative; torque-free: mu'' + a1 M' t, "
        "nu'' - (a1 - a3) N t, lambda'' as in Figure 3)\n";
   s += reference_text(r.reference);
+  const auto ratio = theory_over_bound(r);
+  char line[300];
+  std::snprintf(line, sizeof line,
+                "full theory error / reference error bound: mu %.3g, nu %.3g, lambda %.3g (the plotted errors are the "
+                "theory's where this is well above 1)\n",
+                ratio[0], ratio[1], ratio[2]);
+  s += line;
   return s;
 }
 
@@ -166,7 +184,9 @@ std::string summary_json(const ComparisonResult& r) {
          num(r.frequencies[0]) + ", \"n_nu\": " + num(r.frequencies[1]) + ", \"n_ell\": " + num(r.frequencies[2]) +
          "},\n \"secular\": " + block(r.secular_summary) + ",\n \"full\": " + block(r.full_summary) +
          ",\n \"torque_free\": " + block(r.torque_free_summary) +
-         ",\n \"reference\": " + reference_json(r.reference) + "}\n";
+         ",\n \"reference\": " + reference_json(r.reference) + ",\n \"full_over_reference_bound\": {\"mu\": " +
+         finite_or_null(theory_over_bound(r)[0]) + ", \"nu\": " + finite_or_null(theory_over_bound(r)[1]) +
+         ", \"lambda\": " + finite_or_null(theory_over_bound(r)[2]) + "}}\n";
 }
 
 

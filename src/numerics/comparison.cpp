@@ -223,18 +223,45 @@ Reference resolved_reference(const ComparisonOptions& o) {
   return o.reference == Reference::automatic ? Reference::extended : o.reference;
 }
 
+namespace {
+Model model_of(const ComparisonOptions& o) {
+  const SymbolSetPtr symbols = attitude::symbol_set();
+  return {attitude::paper_case(o.case_name, o.gm, o.spin), attitude::equations_of_motion(symbols),
+          attitude::hamiltonian(symbols)};
+}
+
+// The settings of a type: tolerance and phase per step.
+std::pair<double, double> settings(const ComparisonOptions& o, Reference type) {
+  switch (type) {
+    case Reference::quad: return {o.quad_tolerance, o.quad_max_phase_per_step};
+    case Reference::extended: return {o.extended_tolerance, o.extended_max_phase_per_step};
+    default: return {o.tolerance, o.max_phase_per_step};
+  }
+}
+
+std::vector<std::array<double, 6>> rounded(const std::vector<AndoyerVectorOf<Quad>>& states) {
+  std::vector<std::array<double, 6>> out;
+  for (const auto& x : states)
+    out.push_back({static_cast<double>(x[0]), static_cast<double>(x[1]), static_cast<double>(x[2]),
+                   static_cast<double>(x[3]), static_cast<double>(x[4]), static_cast<double>(x[5])});
+  return out;
+}
+}  // namespace
+
+std::vector<std::array<double, 6>> integrate_case(const ComparisonOptions& o, Reference type, IntegrationRun* run) {
+  check_options(o);
+  if (type == Reference::automatic) type = resolved_reference(o);
+  const Model m = model_of(o);
+  const auto [tolerance, max_phase] = settings(o, type);
+  IntegrationRun local;
+  return rounded(run_of(type, m, sample_times(o, m.c.orbital_period), tolerance, max_phase, run ? *run : local));
+}
+
 ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
   check_options(o);
-  const SymbolSetPtr symbols = attitude::symbol_set();
-  const Model m{attitude::paper_case(o.case_name, o.gm, o.spin), attitude::equations_of_motion(symbols),
-                attitude::hamiltonian(symbols)};
+  const Model m = model_of(o);
   const Reference type = resolved_reference(o);
-  const double tolerance = type == Reference::quad       ? o.quad_tolerance
-                           : type == Reference::extended ? o.extended_tolerance
-                                                         : o.tolerance;
-  const double max_phase = type == Reference::quad       ? o.quad_max_phase_per_step
-                           : type == Reference::extended ? o.extended_max_phase_per_step
-                                                         : o.max_phase_per_step;
+  const double tolerance = settings(o, type).first, max_phase = settings(o, type).second;
   ReferenceIntegration r;
   r.times = sample_times(o, m.c.orbital_period);
   // The check on a second thread (the two share only the model, read-only); should the
@@ -250,9 +277,7 @@ ReferenceIntegration integrate_reference(const ComparisonOptions& o) {
     const auto d = run_of(Reference::double_precision, m, r.times, o.tolerance, o.max_phase_per_step, r.double_run);
     r.double_deviation = max_difference(d, states);
   }
-  for (const auto& x : states)
-    r.states.push_back({static_cast<double>(x[0]), static_cast<double>(x[1]), static_cast<double>(x[2]),
-                        static_cast<double>(x[3]), static_cast<double>(x[4]), static_cast<double>(x[5])});
+  r.states = rounded(states);
   return r;
 }
 

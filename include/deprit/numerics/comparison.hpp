@@ -118,6 +118,13 @@ struct ComparisonResult {
 // sample count or tolerance.
 ReferenceIntegration integrate_reference(const ComparisonOptions& options);
 
+// One integration of the case over the samples, in the given type (double_precision,
+// extended or quad) at that type's settings of options: one of integrate_reference's two,
+// alone (for the benchmarks). The states ℓ, μ, ν, L, M, N at the sample times, rounded to
+// double.
+std::vector<std::array<double, 6>> integrate_case(const ComparisonOptions& options, Reference type,
+                                                  IntegrationRun* run = nullptr);
+
 // The theory of options.order against a reference from integrate_reference with the same
 // case, GM, periods and samples (std::invalid_argument otherwise).
 ComparisonResult compare_with_reference(const ComparisonOptions& options, const ReferenceIntegration& reference);

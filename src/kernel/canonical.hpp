@@ -147,6 +147,24 @@ inline Digits unpack_monomial(const Key& k) {
   return d;
 }
 
+// The words of a monomial that hold some digit of the circle pairs.
+inline std::array<bool, kMonomialWords> circle_words(const std::vector<CirclePair>& circles) {
+  std::array<bool, kMonomialWords> w{};
+  for (const auto& p : circles) w[p.cos_index / kDigitsPerWord] = w[p.sin_index / kDigitsPerWord] = true;
+  return w;
+}
+// The digits of those words only (the others left 0): all that is_reduced and the circle
+// reduction of a packed key read.
+inline Digits unpack_circle_digits(const Key& k, const std::array<bool, kMonomialWords>& words) {
+  Digits d{};
+  for (std::size_t w = 0; w < kMonomialWords; ++w)
+    if (words[w]) {
+      const auto part = unpack_word(k.mono[w]);
+      std::copy(part.begin(), part.end(), d.begin() + static_cast<std::ptrdiff_t>(w * kDigitsPerWord));
+    }
+  return d;
+}
+
 inline std::array<std::int64_t, kMonomialWords> pack_monomial(const Digits& d) {
   std::array<std::int64_t, kMonomialWords> m{};
   for (std::size_t w = 0; w < kMonomialWords; ++w)

@@ -1127,6 +1127,7 @@ Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& l
   const std::size_t out_width = static_cast<std::size_t>(out_hi - out_lo) + 1;
   auto out_of_range = [] { return std::overflow_error("exponent of a circle function would leave [-127, 127]"); };
 
+  const auto other_words = detail::circle_words(others);
   std::vector<Rows<Acc>> outs;
   for (std::size_t t = 0; t < threads; ++t) outs.emplace_back(out_width, in.size() / threads + 16);
   split_work(
@@ -1143,7 +1144,7 @@ Rows<typename Tier::Acc> reduce_circle_rows(Rows<typename Tier::Acc>& in, int& l
           const Key& key = in.key(r);
           const Acc* cells = in.at(r);
           targets.clear();
-          detail::reduce_circles(key, detail::unpack_monomial(key), others, 0, 1,
+          detail::reduce_circles(key, detail::unpack_circle_digits(key, other_words), others, 0, 1,
                                  [&](const Key& base, std::int64_t f) { targets.push_back({base, f, {}}); });
           if (!own) {
             for (const auto& target : targets) {
@@ -1225,9 +1226,10 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
   if (circles.empty()) return collect(raw, ratio);
   // Each distinct unreduced monomial is reduced once (see the top of this file).
   KeyMap<Acc> reduced(raw.size());
+  const auto words = detail::circle_words(circles);
   raw.for_each([&](const Key& k, Acc& v) {
     if (v == 0) return;
-    const Digits d = detail::unpack_monomial(k);
+    const Digits d = detail::unpack_circle_digits(k, words);
     if (detail::is_reduced(d, circles)) {
       Tier::add(reduced[k], v, +1);
       return;

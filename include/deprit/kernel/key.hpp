@@ -33,15 +33,21 @@ constexpr std::int64_t digit_weight(std::size_t d) {
   return w;
 }
 
-// Balanced-radix digits of a word, most significant first.
+// Balanced-radix digits of a word, most significant first. Adding 127 to every digit (the
+// constant kDigitOffset) turns the balanced digits into ordinary ones in [0, 254], below
+// 255^7 < 2^63: then each digit is one unsigned division by the constant 255 (a multiply).
+inline constexpr std::uint64_t kDigitOffset = [] {
+  std::uint64_t o = 0;
+  for (std::size_t i = 0; i < kDigitsPerWord; ++i) o = o * static_cast<std::uint64_t>(kRadix) + kDigitMax;
+  return o;
+}();
 inline std::array<int, kDigitsPerWord> unpack_word(std::int64_t w) noexcept {
   std::array<int, kDigitsPerWord> d{};
+  std::uint64_t u = static_cast<std::uint64_t>(w) + kDigitOffset;
   for (std::size_t i = kDigitsPerWord; i-- > 0;) {
-    std::int64_t r = w % kRadix;  // in (-R, R)
-    if (r > kDigitMax) r -= kRadix;
-    if (r < -kDigitMax) r += kRadix;
-    d[i] = static_cast<int>(r);
-    w = (w - r) / kRadix;
+    const std::uint64_t q = u / static_cast<std::uint64_t>(kRadix);
+    d[i] = static_cast<int>(u - q * static_cast<std::uint64_t>(kRadix)) - kDigitMax;
+    u = q;
   }
   return d;
 }

@@ -46,11 +46,11 @@ struct ComparisonOptions {
   // it passes 0.5 rad steps whose error is 10⁻¹⁵, so the phase limit, not the tolerance, sets
   // the quad integration's accuracy (10⁻¹⁹ at 0.25 rad over 0.2 periods of test2).
   double quad_max_phase_per_step = 0.25;
-  // The extended reference: the rounding that the split leaves is 10⁻¹⁵ rad per period,
-  // so 10⁻¹⁵ and 0.5 rad per step (as double) keep its truncation of the same size; it
-  // is phase-limited (no step rejected) at these settings in test1 and test2.
+  // The extended reference: phase-limited (no step rejected) at these settings in test1
+  // and test2. At 0.5 rad per step its truncation over 30 periods of test2 is 2.9 × 10⁻¹²
+  // rad in μ (against 0.175 rad); at 0.25 rad, 1.1 × 10⁻¹⁴, the size of its rounding.
   double extended_tolerance = 1e-15;
-  double extended_max_phase_per_step = 0.5;
+  double extended_max_phase_per_step = 0.25;
 };
 
 // Automatic resolved: extended.

@@ -1,15 +1,14 @@
 #include "deprit/io/model_file.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include <toml++/toml.h>
 
 #include "deprit/io/expression.hpp"
+#include "deprit/io/input_file.hpp"
 #include "deprit/io/text.hpp"
 
 namespace deprit {
@@ -450,15 +449,7 @@ class Reader {
 Problem read_model(std::string_view text, std::string_view source) { return Reader(text, source).read(); }
 
 Problem read_model_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open the model file '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (!in && !in.eof()) throw std::runtime_error("cannot read the model file '" + path + "'");
-  const std::string text = buffer.str();
-  if (text.size() > kMaxModelBytes)
-    throw std::runtime_error("the model file '" + path + "' is larger than " + std::to_string(kMaxModelBytes) + " bytes");
-  return read_model(text, path);
+  return read_model(read_input_file(path, InputLimit{kMaxModelBytes}), path);
 }
 
 }  // namespace deprit

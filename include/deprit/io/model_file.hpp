@@ -33,7 +33,8 @@
 namespace deprit {
 
 inline constexpr const char* kModelFormat = "deprit-model-1";
-// A model is a few kilobytes; a larger file is refused before it is read.
+// A model is a few kilobytes; a larger file (or one that is not a regular file) is refused
+// before it is read (io/input_file.hpp).
 inline constexpr std::size_t kMaxModelBytes = std::size_t(1) << 22;
 
 // Throws ParseError; `source` names the input in error messages.

@@ -62,8 +62,8 @@ struct ProblemNotation {
   std::vector<std::string> factor_order;  // empty: parameters, then momenta, in symbol order
 };
 
-// "theta" → "\theta", "a1" → "a_1", "omega_0" → "\omega_{0}", "ell" → "\ell", "x" → "x",
-// "Jz" → "\mathrm{Jz}".
+// "theta" → "\theta", "a1" → "a_1", "omega_0" → "\omega_0", "omega12" → "\omega_{12}", "ell" → "\ell",
+// "x" → "x", "Jz" → "\mathrm{Jz}".
 std::string default_latex_name(const std::string& name);
 
 struct Problem {

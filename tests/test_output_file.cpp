@@ -65,6 +65,13 @@ TEST_F(OutputFile, StreamedWritesAppearOnlyAtCommit) {
   EXPECT_EQ(fs::file_size(dir_ / "a.csv"), 20000u * 38u);
 }
 
+TEST_F(OutputFile, AReplacedFileKeepsItsPermissions) {
+  write_file_atomically(dir_ / "private.json", "old");
+  fs::permissions(dir_ / "private.json", fs::perms::owner_read | fs::perms::owner_write);
+  write_file_atomically(dir_ / "private.json", "new");
+  EXPECT_EQ(fs::status(dir_ / "private.json").permissions(), fs::perms::owner_read | fs::perms::owner_write);
+}
+
 TEST_F(OutputFile, AFullDeviceIsAnErrorNamingThePathAndTheReason) {
   try {
     write_file_atomically("/dev/full", std::string(100000, 'x'));

@@ -105,6 +105,8 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
     fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ < 0 && (errno != EEXIST || attempt > 100)) throw_write_error(target_, errno);
   }
+  // A replaced file keeps its permissions (a private theory stays private).
+  if (::stat(target_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd_, st.st_mode & 07777);
 }
 
 AtomicFile::~AtomicFile() {

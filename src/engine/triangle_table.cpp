@@ -120,7 +120,7 @@ void Triangle::extend_whole(int n) {
                generator(static_cast<std::size_t>(k)).series().size();
     }
   std::vector<Series> sums(static_cast<std::size_t>(n), Series(space_.symbols()));  // entry i at i − 1
-  parallel_for(sums.size(), pairs < parallel_diagonal_pairs() ? 1 : threads_, [&](std::size_t k) {
+  parallel_for(sums.size(), !parallel_worth(pairs, 15, parallel_diagonal_pairs) ? 1 : threads_, [&](std::size_t k) {
     const int i = static_cast<int>(k) + 1;
     sums[k] = brackets(i, n - i);
   });
@@ -159,7 +159,7 @@ void Triangle::extend_combinations(int n, const std::vector<Weights>& needed, co
     pairs += largest * generator(static_cast<std::size_t>(k)).series().size();
   }
   std::vector<Series> values(needed.size(), Series(space_.symbols()));
-  parallel_for(values.size(), pairs < parallel_diagonal_pairs() ? 1 : threads_,
+  parallel_for(values.size(), !parallel_worth(pairs, 15, parallel_diagonal_pairs) ? 1 : threads_,
                [&](std::size_t c) { values[c] = combination_value(n, needed[c], input); });
   Diagonal& d = diagonals_.back();
   for (std::size_t c = 0; c < needed.size(); ++c) d.combinations.push_back({needed[c], Gradient(std::move(values[c]), space_)});

@@ -294,6 +294,7 @@ static std::size_t parallel_derivative_terms() {
   static const std::size_t n = parallel_min_units(61);
   return n;
 }
+static bool many_derivative_terms(std::size_t terms) { return parallel_worth(terms, 61, parallel_derivative_terms); }
 
 Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& space) {
   // Each bracket contributes factor (∂f/∂q ∂g/∂p − ∂f/∂p ∂g/∂q) for every canonical pair; a
@@ -307,7 +308,7 @@ Series bracket_sum(std::span<const GradientBracket> terms, const PhaseSpace& spa
     jobs.erase(std::unique(jobs.begin(), jobs.end()), jobs.end());
     std::size_t terms = 0;
     for (const auto& [g, k] : jobs) terms += g->series().size();
-    parallel_for(jobs.size(), terms < parallel_derivative_terms() ? 1 : hardware_threads(),
+    parallel_for(jobs.size(), !many_derivative_terms(terms) ? 1 : hardware_threads(),
                  [&](std::size_t j) { derivative(*jobs[j].first, jobs[j].second); });
   };
   std::vector<Derivative> angle_derivatives, momentum_derivatives;

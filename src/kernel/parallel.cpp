@@ -103,6 +103,33 @@ constexpr double kSpinNs = 30e3;
 // not pay (a busy or hyper-threaded sibling) and the pool runs everything on the caller.
 constexpr double kMinScaling = 1.2;
 
+// The threads asked for: the processors this process may run on (taskset, cgroups'
+// cpusets), at most 8, or DEPRIT_THREADS. Fills info's cores and forced.
+std::size_t requested_threads(ParallelInfo& info) {
+  std::size_t cores = std::thread::hardware_concurrency();
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) cores = std::min<std::size_t>(cores, static_cast<std::size_t>(CPU_COUNT(&set)));
+  info.cores = std::clamp<std::size_t>(cores, 1, 8);
+  std::size_t want = info.cores;
+  if (const char* env = std::getenv("DEPRIT_THREADS"); env && *env) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (end && *end == '\0' && n >= 1 && n <= 64) {
+      want = static_cast<std::size_t>(n);
+      info.forced = true;
+    }
+  }
+  return want;
+}
+
+// The threads before the pool has started (it starts, and measures the host, only when a
+// parallel region or a threshold first needs it), then the pool's.
+std::atomic<std::size_t> g_threads{0};
+
+// How deep this thread is in regions' jobs (0: in none).
+thread_local int tl_depth = 0;
+
 class Pool {
  public:
   static Pool& get() {
@@ -110,6 +137,12 @@ class Pool {
     return pool;
   }
   const ParallelInfo& info() const { return info_; }
+  // The threads not running jobs now, plus the caller (a hint: it changes at any time).
+  std::size_t available() const {
+    const int others = running_.load(std::memory_order_relaxed) - (tl_depth > 0 ? 1 : 0);
+    const int free = static_cast<int>(info_.threads) - std::max(others, 0);
+    return static_cast<std::size_t>(std::max(free, 1));
+  }
   ParallelStats stats() {
     std::lock_guard lock(m_);
     return stats_;
@@ -123,7 +156,7 @@ class Pool {
       epoch_.fetch_add(1, std::memory_order_release);
     }
     work_cv_.notify_all();
-    r.work();
+    work(r);
     std::unique_lock lock(m_);
     open_.erase(std::find(open_.begin(), open_.end(), &r));
     while (r.helpers > 0) {
@@ -139,25 +172,12 @@ class Pool {
 
  private:
   Pool() {
-    // The cores this process may run on (taskset, cgroups' cpusets), not only the machine's.
-    std::size_t cores = std::thread::hardware_concurrency();
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    if (sched_getaffinity(0, sizeof set, &set) == 0) cores = std::min<std::size_t>(cores, static_cast<std::size_t>(CPU_COUNT(&set)));
-    info_.cores = std::clamp<std::size_t>(cores, 1, 8);
-    std::size_t want = info_.cores;
-    if (const char* env = std::getenv("DEPRIT_THREADS"); env && *env) {
-      char* end = nullptr;
-      const long n = std::strtol(env, &end, 10);
-      if (end && *end == '\0' && n >= 1 && n <= 64) {
-        want = static_cast<std::size_t>(n);
-        info_.forced = true;
-      }
-    }
+    const std::size_t want = requested_threads(info_);
     start(want);
     probe();
     if (!info_.forced && want > 1 && info_.scaling_trials >= 3 && info_.scaling < kMinScaling) stop();
     info_.threads = workers_.size() + 1;
+    g_threads.store(info_.threads, std::memory_order_release);
   }
 
   void start(std::size_t threads) {
@@ -233,7 +253,7 @@ class Pool {
     info_.scaling = together > 0 ? best_scaling : 0;  // 0: never seen running together
     info_.scaling_trials = together;
     // The cost of a region that a worker joins: two jobs that wait for each other (at most
-    // 1 ms), so that the region lasts until the second thread has taken its job; with the
+    // 0.2 ms, beyond what the thresholds count), so that the region lasts until the second thread has taken its job; with the
     // worker spinning (regions back to back), then asleep.
     auto rendezvous = [&] {
       std::atomic<int> arrived{0};
@@ -241,14 +261,14 @@ class Pool {
       region(2, [&](std::size_t) {
         arrived.fetch_add(1);
         const auto start = Clock::now();
-        while (arrived.load() < 2 && ns_since(start) < 1e6) DEPRIT_PAUSE();
+        while (arrived.load() < 2 && ns_since(start) < 2e5) DEPRIT_PAUSE();
       });
       return ns_since(t0);
     };
     double hot = 1e300, cold = 1e300;
-    for (int trial = 0; trial < 4; ++trial) hot = std::min(hot, rendezvous());
-    for (int trial = 0; trial < 2; ++trial) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    for (int trial = 0; trial < 3; ++trial) hot = std::min(hot, rendezvous());
+    for (int trial = 0; trial < 1; ++trial) {
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
       cold = std::min(cold, rendezvous());
     }
     info_.dispatch_ns = hot;
@@ -266,13 +286,20 @@ class Pool {
     return nullptr;
   }
 
+  // Runs r's jobs on this thread, counted as running.
+  void work(ParallelRegion& r) {
+    if (tl_depth++ == 0) running_.fetch_add(1, std::memory_order_relaxed);
+    r.work();
+    if (--tl_depth == 0) running_.fetch_sub(1, std::memory_order_relaxed);
+  }
+
   // Runs r's jobs as a helper; called and returns with the lock held.
   void help(std::unique_lock<std::mutex>& lock, ParallelRegion& r, bool worker) {
     ++r.helpers;
     ++stats_.helped;
     lock.unlock();
     const auto t0 = Clock::now();
-    r.work();
+    work(r);
     const auto busy = static_cast<std::uint64_t>(ns_since(t0));
     lock.lock();
     if (worker) stats_.worker_busy_ns += busy;
@@ -303,6 +330,7 @@ class Pool {
   std::condition_variable work_cv_, done_cv_;
   std::vector<ParallelRegion*> open_;  // guarded by m_
   std::atomic<std::uint64_t> epoch_{0};  // written under m_: one more per region opened
+  std::atomic<int> running_{0};          // threads inside a region's work()
   bool stop_ = false;                    // guarded by m_
   ParallelStats stats_;                  // guarded by m_
   std::vector<std::thread> workers_;
@@ -311,12 +339,17 @@ class Pool {
 }  // namespace
 
 void run_region(ParallelRegion& region) { Pool::get().run(region); }
+std::size_t available_threads() { return hardware_threads() <= 1 ? 1 : Pool::get().available(); }
 }  // namespace detail
 
 const ParallelInfo& parallel_info() { return detail::Pool::get().info(); }
 std::size_t hardware_threads() {
-  static const std::size_t threads = parallel_info().threads;
-  return threads;
+  if (const std::size_t n = detail::g_threads.load(std::memory_order_acquire)) return n;
+  static const std::size_t requested = [] {
+    ParallelInfo info;
+    return detail::requested_threads(info);
+  }();
+  return requested;
 }
 ParallelStats parallel_stats() { return detail::Pool::get().stats(); }
 
@@ -339,7 +372,7 @@ bool parallel_pays(double work_ns) {
 
 double host_speed() {
   const ParallelInfo& info = parallel_info();
-  return info.probe_ns > 0 ? info.probe_ns / detail::kReferenceProbeNs : 1.0;
+  return info.probe_ns > 0 ? std::clamp(info.probe_ns / detail::kReferenceProbeNs, 0.25, 4.0) : 1.0;
 }
 
 std::size_t parallel_min_units(double reference_ns_per_unit) {

@@ -104,10 +104,12 @@ std::size_t operand_index(const std::vector<const Series*>& operands, const Seri
 // Below this many operand terms a second thread costs more than the work per operand (its
 // extremes, its integer numerators) that it would share: about 30 ns a term on the reference
 // host (docs/performance.md), against the region cost measured by the pool.
+constexpr double kOperandTermNs = 30;
 std::size_t parallel_operand_terms() {
-  static const std::size_t n = parallel_min_units(30);
+  static const std::size_t n = parallel_min_units(kOperandTermNs);
   return n;
 }
+bool many_operand_terms(std::size_t terms) { return parallel_worth(terms, kOperandTermNs, parallel_operand_terms); }
 
 // f(operand) for each operand, on all cores when they have many terms.
 template <class R, class F>
@@ -115,7 +117,7 @@ std::vector<R> per_operand(const std::vector<const Series*>& operands, F&& f) {
   std::size_t terms = 0;
   for (const Series* s : operands) terms += s->size();
   std::vector<R> out(operands.size());
-  parallel_for(operands.size(), terms < parallel_operand_terms() ? 1 : hardware_threads(),
+  parallel_for(operands.size(), !many_operand_terms(terms) ? 1 : hardware_threads(),
                [&](std::size_t i) { out[i] = f(*operands[i]); });
   return out;
 }
@@ -646,7 +648,7 @@ std::optional<std::vector<IntegerProduct<To>>> narrowed(const std::vector<Intege
   std::size_t values = 0;
   for (const auto* n : from) values += n->size();
   std::vector<Numerators<ToNum>> to(from.size());
-  parallel_for(from.size(), values < parallel_operand_terms() ? 1 : hardware_threads(), [&](std::size_t k) {
+  parallel_for(from.size(), !many_operand_terms(values) ? 1 : hardware_threads(), [&](std::size_t k) {
     auto v = std::make_shared<std::vector<ToNum>>(from[k]->size());
     for (std::size_t i = 0; i < v->size(); ++i)
       if (!narrow((*from[k])[i], (*v)[i])) return;
@@ -693,10 +695,12 @@ void accumulate_rows(const std::vector<IntegerProduct<Tier>>& products, std::siz
 
 // Below this many pair products a second thread costs more than it saves: a pair costs about
 // 4 ns on the reference host (the 64- and 128-bit grouped tiers; the wider ones more).
+constexpr double kPairNs = 3.8;
 std::size_t parallel_pairs() {
-  static const std::size_t n = parallel_min_units(3.8);
+  static const std::size_t n = parallel_min_units(kPairNs);
   return n;
 }
+bool many_pairs(std::size_t pairs) { return parallel_worth(pairs, kPairNs, parallel_pairs); }
 
 // Runs work(t, first, last) for t = 0, 1, ... over `threads` chunks of [0, units) of about
 // equal weight (weight(u): the pair products of unit u), chunk 0 on the calling thread.
@@ -726,7 +730,7 @@ void accumulate_flat(const std::vector<IntegerProduct<Tier>>& products, std::siz
   std::vector<std::size_t> row_width;
   for (const auto& p : products)
     for (std::size_t i = 0; i < p.a->size(); ++i) row_width.push_back(p.b->size());
-  const std::size_t threads = pairs < parallel_pairs() ? 1 : hardware_threads();
+  const std::size_t threads = !many_pairs(pairs) ? 1 : detail::available_threads();
   std::vector<KeyMap<Acc>> maps;
   for (std::size_t t = 1; t < threads; ++t) maps.emplace_back(std::min(2 * pairs / threads, 4 * sizes + 64));
   split_work(
@@ -957,7 +961,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
   operands.erase(std::unique(operands.begin(), operands.end()), operands.end());
   std::size_t pairs = 0;
   for (const auto& p : products) pairs += p.a->size() * p.b->size();
-  const std::size_t threads = pairs < parallel_pairs() ? 1 : hardware_threads();
+  const std::size_t threads = !many_pairs(pairs) ? 1 : detail::available_threads();
   std::vector<Groups> grouped(operands.size());
   parallel_for(operands.size(), threads, [&](std::size_t i) { grouped[i] = group_terms(*operands[i], inner); });
   auto groups_of = [&](const Series* s) -> const Groups& {
@@ -1218,7 +1222,7 @@ std::vector<Term> accumulate(const std::vector<IntegerProduct<Tier>>& products, 
     int lo = 0;
     Rows<Acc> rows = accumulate_grouped(products, *inner, sizes, lo);
     if (!circles.empty())
-      rows = reduce_circle_rows<Tier>(rows, lo, *inner, circles, pairs < parallel_pairs() ? 1 : hardware_threads());
+      rows = reduce_circle_rows<Tier>(rows, lo, *inner, circles, !many_pairs(pairs) ? 1 : detail::available_threads());
     return collect_rows(rows, lo, *inner, ratio);
   }
   KeyMap<Acc> raw(expected);

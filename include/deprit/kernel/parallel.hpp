@@ -52,11 +52,20 @@ ParallelStats parallel_stats();
 // terms) are made from it by the callers with their measured cost per unit.
 bool parallel_pays(double work_ns);
 // This host's time for the probe over the reference host's (the AMD EPYC of
-// docs/performance.md): above 1, slower.
+// docs/performance.md): above 1, slower (clamped to [0.25, 4]).
 double host_speed();
 // The fewest units of work, each taking `reference_ns_per_unit` on the reference host (so
 // host_speed() times that here), that pay for a parallel region; SIZE_MAX on one thread.
 std::size_t parallel_min_units(double reference_ns_per_unit);
+// Whether `units` of work, each about `reference_ns_per_unit` on the reference host, pay for a
+// parallel region here; min_units() is the caller's cached parallel_min_units of that cost.
+// Work too small to pay on any host (20 × 5 µs at a quarter of the reference cost) is refused
+// without asking, so that small operations never start the pool and its measurements.
+template <class MinUnits>
+bool parallel_worth(std::size_t units, double reference_ns_per_unit, MinUnits&& min_units) {
+  if (static_cast<double>(units) * reference_ns_per_unit * 4 < 1e5) return false;
+  return units >= min_units();
+}
 
 namespace detail {
 // One parallel region: `jobs` calls of call(context, k), taken in order by the caller and by
@@ -84,6 +93,10 @@ struct ParallelRegion {
 // Runs the region on the caller and the pool's idle threads; returns when every job that
 // started has finished.
 void run_region(ParallelRegion& region);
+// The threads that a region opened now would get, the caller's included: 1 inside a job when
+// every other thread is busy. A hint for splitting work into per-thread accumulators (it may
+// change at once; only the speed depends on it).
+std::size_t available_threads();
 
 // Fixed workloads for the pool's start-up probe and the calibration benchmark, returning a
 // checksum: a scalar exact-rational loop (x ← x + 1/k in lowest terms, the 64-bit binary gcd

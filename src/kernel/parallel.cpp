@@ -32,8 +32,8 @@ namespace deprit {
 
 namespace detail {
 // The probe's time on the reference host (AMD EPYC 2.6 GHz of docs/performance.md).
-constexpr std::size_t kProbeIterations = 1u << 14;
-constexpr double kReferenceProbeNs = 260000;
+constexpr std::size_t kProbeIterations = 1u << 13;
+constexpr double kReferenceProbeNs = 130000;
 
 std::uint64_t probe_rational_loop(std::size_t iterations) {
   // x ← x + 1/k in lowest terms, restarted when the denominator would pass 2^31: the
@@ -221,7 +221,7 @@ class Pool {
       clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
       return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
     };
-    constexpr std::size_t kIterations = kProbeIterations;  // about 0.3 ms on the reference host
+    constexpr std::size_t kIterations = kProbeIterations;  // about 0.13 ms on the reference host
     double alone = 1e300, best_scaling = 0;
     int together = 0;
     for (int trial = 0; trial < 6; ++trial) {
@@ -246,14 +246,14 @@ class Pool {
         ++together;
         best_scaling = std::max(best_scaling, 2 * alone / std::max(cpu[0], cpu[1]));
       }
-      if (trial >= 2 && (best_scaling >= kMinScaling || together == 0)) break;
+      if (best_scaling >= kMinScaling || (trial >= 2 && together == 0)) break;
     }
     info_.probe_ns = alone;
     if (workers_.empty()) return;
     info_.scaling = together > 0 ? best_scaling : 0;  // 0: never seen running together
     info_.scaling_trials = together;
     // The cost of a region that a worker joins: two jobs that wait for each other (at most
-    // 0.2 ms, beyond what the thresholds count), so that the region lasts until the second thread has taken its job; with the
+    // 0.1 ms, beyond what the thresholds count), so that the region lasts until the second thread has taken its job; with the
     // worker spinning (regions back to back), then asleep.
     auto rendezvous = [&] {
       std::atomic<int> arrived{0};
@@ -261,12 +261,12 @@ class Pool {
       region(2, [&](std::size_t) {
         arrived.fetch_add(1);
         const auto start = Clock::now();
-        while (arrived.load() < 2 && ns_since(start) < 2e5) DEPRIT_PAUSE();
+        while (arrived.load() < 2 && ns_since(start) < 1e5) DEPRIT_PAUSE();
       });
       return ns_since(t0);
     };
     double hot = 1e300, cold = 1e300;
-    for (int trial = 0; trial < 3; ++trial) hot = std::min(hot, rendezvous());
+    for (int trial = 0; trial < 2; ++trial) hot = std::min(hot, rendezvous());
     for (int trial = 0; trial < 1; ++trial) {
       std::this_thread::sleep_for(std::chrono::microseconds(100));
       cold = std::min(cold, rendezvous());

@@ -28,7 +28,7 @@ struct ParallelInfo {
   double scaling = 0;            // two threads' throughput over one's on the probe, from each job's
                                  // CPU time in trials where both ran at once (0: never seen)
   int scaling_trials = 0;        // the trials in which both ran at once
-  double probe_ns = 0;           // the probe job alone, CPU time (the rational loop, 2^14 steps)
+  double probe_ns = 0;           // the probe job alone, CPU time (the rational loop, 2^13 steps)
   double dispatch_ns = 0;        // a region of two jobs that a spinning worker joins
   double wake_ns = 0;            // the same with the worker asleep (the usual case)
 };

@@ -333,6 +333,9 @@ void propagate(const PropagateOptions& o, bool quiet) {
   }
   if (!o.out.empty() && std::filesystem::is_directory(o.out))
     throw std::invalid_argument("--out " + o.out + " is a directory; name the CSV file");
+  // Opened before the theory is built, so that an unwritable --out is reported at once.
+  std::optional<AtomicFile> file;
+  if (!o.out.empty()) file.emplace(o.out);
   const attitude::Theory theory = attitude::build_theory(o.order, Gauge::zero_mean, progress_printer(quiet), true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
   AttitudePropagator<double, InterpretedTheory<double>> p(InterpretedTheory<double>(doc), params, state,
@@ -355,11 +358,10 @@ void propagate(const PropagateOptions& o, bool quiet) {
     }
     return;
   }
-  AtomicFile file(o.out);
-  file.write(header);
-  file.write(first);
-  for (std::size_t k = 1; k < times.size(); ++k) file.write(row(times[k]));
-  file.commit();
+  file->write(header);
+  file->write(first);
+  for (std::size_t k = 1; k < times.size(); ++k) file->write(row(times[k]));
+  file->commit();
 }
 
 // A module directory is replaced whole, so it may hold only the emitter's files (those of

@@ -20,23 +20,16 @@
 #include "deprit/kernel/evaluate.hpp"
 #include "deprit/model/theory.hpp"
 
+#include "theory_documents.hpp"
+
 namespace {
 using namespace deprit;
+using test_support::builtin_json;
+using test_support::generic_json;
 
 const std::string kModels = DEPRIT_MODELS_DIR;
 
 // --- The shipped models ----------------------------------------------------------------------
-
-std::string generic_json(const Problem& p, int order, const std::string& gauge) {
-  const Theory t = build_theory(p, order, {}, true, gauge);
-  return write_series_json({t.symbols, named_series(t), {{"order", std::to_string(order)}, {"gauge", gauge}}});
-}
-
-std::string builtin_json(int order, Gauge gauge) {
-  const attitude::Theory t = attitude::build_theory(order, gauge, {}, true);
-  return write_series_json(
-      {t.symbols, attitude::named_series(t), {{"order", std::to_string(order)}, {"gauge", to_string(gauge)}}});
-}
 
 TEST(ShippedModels, AttitudeFileIsThePapersProblem) {
   const Problem p = read_model_file(kModels + "/attitude.toml");

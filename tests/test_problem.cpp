@@ -11,8 +11,12 @@
 #include "deprit/model/problem.hpp"
 #include "deprit/model/theory.hpp"
 
+#include "theory_documents.hpp"
+
 namespace {
 using namespace deprit;
+using test_support::builtin_json;
+using test_support::generic_json;
 
 // The paper's problem, written out from Section 2–3 independently of the model file: the
 // symbols in the interchange order, (ℓ, L), (μ, M), (ν, N), the derivatives (3.3) and the
@@ -42,17 +46,6 @@ Problem attitude_problem() {
   p.notation.max_primes = {{"M", 1}, {"N", 0}, {"cJ", 1}};
   p.notation.factor_order = {"kappa", "a1", "a3", "n", "M", "N", "L"};
   return p;
-}
-
-std::string generic_json(const Problem& p, int order, const std::string& gauge) {
-  const Theory t = build_theory(p, order, {}, true, gauge);
-  return write_series_json({t.symbols, named_series(t), {{"order", std::to_string(order)}, {"gauge", gauge}}});
-}
-
-std::string builtin_json(int order, Gauge gauge) {
-  const attitude::Theory t = attitude::build_theory(order, gauge, {}, true);
-  return write_series_json(
-      {t.symbols, attitude::named_series(t), {{"order", std::to_string(order)}, {"gauge", to_string(gauge)}}});
 }
 
 TEST(Problem, AttitudeProblemGivesTheBuiltInTheoryAtOrder4InBothGauges) {

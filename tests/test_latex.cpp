@@ -48,9 +48,13 @@ TEST(LatexNames, NamesAreDataNeverMarkup) {
   EXPECT_EQ(text.find("\\input{"), std::string::npos) << text;
   int depth = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\\') ++i;  // \{ and \} are characters, not groups
-    else if (text[i] == '{') ++depth;
-    else if (text[i] == '}') EXPECT_GE(--depth, 0) << text;
+    if (text[i] == '\\') {
+      ++i;  // \{ and \} are characters, not groups
+    } else if (text[i] == '{') {
+      ++depth;
+    } else if (text[i] == '}') {
+      EXPECT_GE(--depth, 0) << text;
+    }
   }
   EXPECT_EQ(depth, 0) << text;
   EXPECT_NE(text.find("{c\\_d}^{3}"), std::string::npos) << text;

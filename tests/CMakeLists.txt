@@ -140,7 +140,7 @@ set_tests_properties(cli_propagate_csv PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_propagate_input_file COMMAND deprit_cli --quiet propagate --input ${CMAKE_CURRENT_SOURCE_DIR}/data/propagate_input.json
   --periods 1 --steps 2)
 set_tests_properties(cli_propagate_input_file PROPERTIES PASS_REGULAR_EXPRESSION
-  "^t,ell,mu,nu,L,M,N,lambda\n0,0.10000000000000001,[^\n]*,0.5,[^\n]*\n[0-9.e+-]+,[^\n]*\n[0-9.e+-]+,[^\n]*\n$")
+  "^t,ell,mu,nu,L,M,N,lambda\n0,0.1,[^\n]*,0.5,[^\n]*\n[0-9.e+-]+,[^\n]*\n[0-9.e+-]+,[^\n]*\n$")
 deprit_cli_error(propagate_input_bad_number "propagate_input_bad_number.json:2:32: expected a number" propagate
   --input ${CMAKE_CURRENT_SOURCE_DIR}/data/propagate_input_bad_number.json)
 deprit_cli_error(propagate_input_missing "lacks \"M\"" propagate --input ${CMAKE_CURRENT_SOURCE_DIR}/data/propagate_input_missing.json)

@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <malloc.h>
 #include <csignal>
-#include <regex>
 #include <unistd.h>
 #include <charconv>
 #include <numbers>
@@ -459,8 +458,14 @@ CLI::Validator integer_from(long long lo, long long hi) {
 // Every message is one short line: control characters become spaces, long runs of digits
 // (a 5000-digit argument, DBL_MAX written out) are elided, and the whole is capped.
 std::string one_short_line(std::string message) {
-  static const std::regex option_colon("^(--[a-z-]+): (must )");
-  message = std::regex_replace(message, option_colon, "$1 $2");
+  // "--periods: must be …" (CLI11's form of our validators' words) reads "--periods must be …".
+  // (No std::regex: GCC 12 misreports -Wmaybe-uninitialized in it under the sanitizers.)
+  if (message.rfind("--", 0) == 0) {
+    const std::size_t colon = message.find(": must ");
+    if (colon != std::string::npos &&
+        message.find_first_not_of("abcdefghijklmnopqrstuvwxyz-", 2) == colon)
+      message.erase(colon, 1);
+  }
   std::string out;
   for (std::size_t i = 0; i < message.size();) {
     std::size_t j = i;

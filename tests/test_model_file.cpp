@@ -101,6 +101,12 @@ TEST_F(ModelFile, TheBaseModelReads) {
 
 TEST_F(ModelFile, TomlSyntaxError) { expect_error(edit(5, "parameters = [\"beta\""), 6, 1, ""); }
 
+// Found by tests/fuzz/fuzz_model_file: toml++ 3.3 reaches an unreachable point on some
+// non-ASCII whitespace candidates (U+00F3), so the reader refuses non-ASCII text first.
+TEST_F(ModelFile, NonAsciiIsRefusedAtItsPosition) {
+  expect_error(edit(2, "name = \"test\"\n# caf\xc3\xb3 \xc3\xb3"), 3, 6, "non-ASCII byte");
+}
+
 TEST_F(ModelFile, UnknownKeys) {
   expect_error(edit(2, "name = \"test\"\ncolour = 3"), 3, 1, "unknown key 'colour' in the model");
   expect_error(edit(5, "parameter = [\"beta\"]"), 5, 1, "unknown key 'parameter' in [symbols]");

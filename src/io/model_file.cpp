@@ -53,6 +53,7 @@ class Reader {
   Reader(std::string_view text, std::string_view source) : text_(text), source_(source) {}
 
   Problem read() {
+    refuse_non_ascii();
     toml::table root;
     try {
       root = toml::parse(text_, source_);
@@ -93,6 +94,23 @@ class Reader {
 
   [[noreturn]] void fail(Position p, const std::string& message) const {
     throw ParseError(source_, p.line, p.column, message);
+  }
+
+  // Model files are ASCII: names are identifiers, expressions and LaTeX macros ASCII. The
+  // check also keeps non-ASCII text away from toml++ 3.3, whose Unicode whitespace tables
+  // reach an unreachable point on some code points (U+00F3 among them; found by
+  // tests/fuzz/fuzz_model_file), which is undefined behaviour in a release build.
+  void refuse_non_ascii() const {
+    Position p;
+    for (unsigned char c : text_) {
+      if (c >= 0x80) fail(p, "non-ASCII byte (model files are ASCII text)");
+      if (c == '\n') {
+        ++p.line;
+        p.column = 1;
+      } else {
+        ++p.column;
+      }
+    }
   }
 
   void only_keys(const toml::table& t, std::initializer_list<std::string_view> keys, const std::string& where) const {

@@ -37,7 +37,8 @@ constexpr double kReferenceProbeNs = 130000;
 
 std::uint64_t probe_rational_loop(std::size_t iterations) {
   // x ← x + 1/k in lowest terms, restarted when the denominator would pass 2^31: the
-  // 64-bit gcd normalisation of the Rational fast path (binary gcd, as in rational.cpp).
+  // 64-bit gcd normalisation of the Rational fast path (binary gcd, as in rational.cpp). A
+  // copy on purpose: the calibration must measure the host, not a later change to the kernel.
   std::int64_t p = 0, q = 1;
   std::uint64_t sum = 0;
   for (std::size_t i = 0; i < iterations; ++i) {

@@ -26,6 +26,7 @@ namespace {
 using namespace deprit;
 using test_support::builtin_json;
 using test_support::generic_json;
+using test_support::expect_attitude_notation;
 
 const std::string kModels = DEPRIT_MODELS_DIR;
 
@@ -38,12 +39,7 @@ TEST(ShippedModels, AttitudeFileIsThePapersProblem) {
   ASSERT_EQ(p.hamiltonian.size(), 3u);
   for (std::size_t m = 0; m < 3; ++m) EXPECT_TRUE(p.hamiltonian[m] == H[m]) << "H_" << m;
   EXPECT_EQ(p.gauges, (std::vector<std::string>{"zero-mean", "paper"}));
-  for (int stage = 0; stage <= 2; ++stage) {
-    const LatexNotation a = p.latex_notation(stage), b = attitude::latex_notation(stage);
-    EXPECT_EQ(a.names, b.names) << stage;
-    EXPECT_EQ(a.circle_angles, b.circle_angles) << stage;
-    EXPECT_EQ(a.factor_order, b.factor_order) << stage;
-  }
+  expect_attitude_notation(p);
 }
 
 TEST(ShippedModels, AttitudeFileGivesTheBuiltInTheoryAtOrder4InBothGauges) {

@@ -17,6 +17,7 @@ namespace {
 using namespace deprit;
 using test_support::builtin_json;
 using test_support::generic_json;
+using test_support::expect_attitude_notation;
 
 // The paper's problem, written out from Section 2–3 independently of the model file: the
 // symbols in the interchange order, (ℓ, L), (μ, M), (ν, N), the derivatives (3.3) and the
@@ -85,12 +86,7 @@ TEST(Problem, NamesFollowTheProblem) {
 
 TEST(Problem, NotationReproducesTheAttitudeModels) {
   const Problem p = attitude_problem();
-  for (int stage = 0; stage <= 2; ++stage) {
-    const LatexNotation a = p.latex_notation(stage), b = attitude::latex_notation(stage);
-    EXPECT_EQ(a.names, b.names) << stage;
-    EXPECT_EQ(a.circle_angles, b.circle_angles) << stage;
-    EXPECT_EQ(a.factor_order, b.factor_order) << stage;
-  }
+  expect_attitude_notation(p);
 }
 
 TEST(Problem, DefaultLatexNames) {

@@ -66,4 +66,17 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
   return out;
 }
 
+Series transformation_delta(CanonicalCoordinate xi, const std::vector<Gradient>& W, const PhaseSpace& space, int order,
+                            bool direct) {
+  const auto terms =
+      direct ? direct_transformation(xi, W, space, order) : inverse_transformation(xi, W, space, order);
+  Series delta(space.symbols());
+  Rational factorial(1);
+  for (std::size_t n = 0; n < terms.size(); ++n) {
+    factorial *= Rational(static_cast<std::int64_t>(n + 1));
+    delta += terms[n] / factorial;
+  }
+  return delta;
+}
+
 }  // namespace deprit

@@ -80,13 +80,7 @@ void add_transformations(int stage, const std::vector<Series>& W, const PhaseSpa
     const bool direct = job < coordinates;
     const std::size_t c = job % coordinates, n = space.pairs().size();
     const CanonicalCoordinate xi{c < n ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, c % n};
-    const auto terms =
-        direct ? direct_transformation(xi, generator, space, order) : inverse_transformation(xi, generator, space, order);
-    Rational f(1);
-    for (std::size_t k = 0; k < terms.size(); ++k) {
-      f *= Rational(static_cast<std::int64_t>(k + 1));
-      deltas[job] += terms[k] / f;
-    }
+    deltas[job] = transformation_delta(xi, generator, space, order, direct);
   });
   for (std::size_t job = 0; job < jobs; ++job) {
     const std::size_t c = job % coordinates, n = space.pairs().size();

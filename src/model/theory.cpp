@@ -21,13 +21,7 @@ void add_transformations(int stage, const std::vector<Series>& W, int order, con
     const bool direct = job < kVariables.size();
     const std::size_t v = job % kVariables.size();
     const CanonicalCoordinate xi{v < 3 ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, v % 3};
-    const auto terms =
-        direct ? direct_transformation(xi, generator, space, order) : inverse_transformation(xi, generator, space, order);
-    Rational factorial(1);
-    for (std::size_t n = 0; n < terms.size(); ++n) {
-      factorial *= Rational(static_cast<std::int64_t>(n + 1));
-      deltas[job] += terms[n] / factorial;
-    }
+    deltas[job] = transformation_delta(xi, generator, space, order, direct);
   });
   for (std::size_t job = 0; job < kJobs; ++job) {
     std::string name = "T";  // appended piecewise: GCC 12 misreports -Wrestrict on a + chain

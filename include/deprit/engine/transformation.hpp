@@ -37,4 +37,9 @@ std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vec
 std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
                                            const PhaseSpace& space, int order);
 
+// The difference Δ = Σ_{n=1}^{N} ξ^{(n)}/n! (direct) or Σ G_n/n! (inverse) at ε = 1: what
+// a transformation equation adds to its argument.
+Series transformation_delta(CanonicalCoordinate xi, const std::vector<Gradient>& W, const PhaseSpace& space, int order,
+                            bool direct);
+
 }  // namespace deprit

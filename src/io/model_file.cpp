@@ -82,6 +82,7 @@ class Reader {
     } catch (const std::invalid_argument& e) {
       fail({}, e.what());
     }
+    problem_.text = std::string(text_);
     return std::move(problem_);
   }
 

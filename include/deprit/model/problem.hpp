@@ -82,6 +82,9 @@ struct Problem {
   std::vector<StagePlan> plan;
   std::vector<std::string> gauges;  // the named gauge choices, kZeroMeanGauge first
   ProblemNotation notation;
+  // The model file's text when the problem was read from one (io/model_file.hpp): a theory
+  // records it as its "model" property, so that the file it came from travels with it.
+  std::string text;
 
   // The phase space: the canonical pairs and the state functions' rules.
   PhaseSpace phase_space() const;

@@ -52,6 +52,7 @@ add_library(deprit
   src/io/latex.cpp
   src/io/circle_polynomial.cpp
   src/io/expression.cpp
+  src/io/formula.cpp
   src/io/model_file.cpp
   src/io/output_file.cpp
   src/io/directory_lock.cpp

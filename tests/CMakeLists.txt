@@ -6,7 +6,7 @@ set(DEPRIT_TESTS
   test_rational test_key test_parallel test_series test_product test_calculus test_evaluate test_substitute
   test_text test_latex test_circle_polynomial test_theory_document test_json test_output_file test_input_file
   test_directory_lock test_attitude test_homological test_gauge test_triangle test_averaging test_transformation test_theory
-  test_expression test_problem test_model_file test_models)
+  test_expression test_formula test_problem test_model_file test_models)
 list(APPEND DEPRIT_TESTS test_rigid_body test_cases)
 foreach(t IN LISTS DEPRIT_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <span>
 #include <string>
 
 #include "deprit/io/json.hpp"
@@ -176,6 +178,23 @@ TEST_F(ModelFile, TheNotation) {
   expect_error(std::string(kBase) + "[latex]\nnames = { zeta = \"\\\\zeta\" }\n", 23, 11, "unknown symbol or angle 'zeta'");
   expect_error(std::string(kBase) + "[latex]\ncircle_angles = { s = \"i\" }\n", 23, 19, "not the cosine of a circle pair");
   expect_error(std::string(kBase) + "[latex]\nmax_primes = { J = -1 }\n", 23, 20, "max_primes must be between 0 and 30");
+}
+
+// [values] after the derivative rules (line 13 on).
+TEST_F(ModelFile, TheValuesOfTheStateFunctions) {
+  const Problem p = read_model_file(write(edit(12, "s = { K = \"c/K\" }\n[values]\nc = \"1/K\"\ns = \"sqrt(1 - c^2)\"")));
+  ASSERT_EQ(p.state_values.size(), 2u);
+  const std::vector<double> at = {0, 2, 0.5, 0.5, 0};  // J, K, beta, c, s
+  EXPECT_EQ(p.state_values[0](std::span<const double>(at)), 0.5);
+  EXPECT_DOUBLE_EQ(p.state_values[1](std::span<const double>(at)), std::sqrt(0.75));
+  EXPECT_TRUE(read_model_file(write(kBase)).state_values.empty());
+
+  auto with = [&](const std::string& lines) { return edit(12, "s = { K = \"c/K\" }\n[values]\n" + lines); };
+  expect_error(with("c = \"1/K\"\nx = \"1\""), 15, 1, "'x' is not a declared state function");
+  expect_error(with("c = \"s\"\ns = \"1\""), 14, 6, "the value of 'c' uses 's'");
+  expect_error(with("c = \"1/K\""), 13, 1, "no value for the state function 's'");
+  expect_error(with("c = \"theta\"\ns = \"1\""), 14, 6, "unknown name 'theta'");
+  expect_error(with("c = \"1/K +\"\ns = \"1\""), 14, 11, "expected a number, a name");
 }
 
 TEST_F(ModelFile, MissingFile) { EXPECT_THROW(read_model_file((dir_ / "absent.toml").string()), std::runtime_error); }

@@ -60,7 +60,8 @@ class Reader {
     } catch (const toml::parse_error& e) {
       fail(at(e.source()), std::string(e.description()));
     }
-    only_keys(root, {"format", "name", "description", "symbols", "derivatives", "hamiltonian", "gauges", "plan", "latex"},
+    only_keys(root, {"format", "name", "description", "symbols", "derivatives", "values", "hamiltonian", "gauges", "plan",
+               "latex"},
               "the model");
     const toml::node* format = root.get("format");
     if (!format) fail({}, std::string("missing key format = \"") + kModelFormat + "\"");
@@ -73,6 +74,7 @@ class Reader {
 
     read_symbols(required_table(root, "symbols", {}));
     read_derivatives(root.get("derivatives"));
+    read_values(root.get("values"));
     read_hamiltonian(required_table(root, "hamiltonian", {}));
     read_gauges(root.get("gauges"));
     read_plan(root.get("plan"));
@@ -426,6 +428,40 @@ class Reader {
           plan.gauges.emplace_back(name, std::move(sg));
         }
       problem_.plan.push_back(std::move(plan));
+    }
+  }
+
+  // [values]: each state function's value as a formula in the momenta, the parameters and
+  // the state functions declared before it (so that the formulas can be evaluated in order).
+  void read_values(const toml::node* node) {
+    if (!node) return;
+    const toml::table& t = table_of(*node, "[values]");
+    if (problem_.state_functions.empty())
+      fail(at(t.source()), "[values] gives the values of state functions, and the model declares none");
+    std::vector<std::string> names = problem_.momenta;
+    names.insert(names.end(), problem_.parameters.begin(), problem_.parameters.end());
+    const std::size_t first = names.size();
+    names.insert(names.end(), problem_.state_functions.begin(), problem_.state_functions.end());
+    std::vector<std::optional<Formula>> values(problem_.state_functions.size());
+    for (auto&& [k, v] : t) {
+      const std::string f(k.str());
+      const auto it = std::find(problem_.state_functions.begin(), problem_.state_functions.end(), f);
+      if (it == problem_.state_functions.end())
+        fail(at(k.source()), "'" + f + "' is not a declared state function: [values] gives their values");
+      const auto index = static_cast<std::size_t>(it - problem_.state_functions.begin());
+      Formula formula(string_of(v, "the value of '" + f + "'"), names, origin_of(v));
+      for (std::size_t u : formula.uses())
+        if (u >= first + index)
+          fail(origin_position(v), "the value of '" + f + "' uses '" + names[u] +
+                                       "': a value may use the momenta, the parameters and the state functions "
+                                       "declared before it");
+      values[index] = std::move(formula);
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!values[i])
+        fail(at(t.source()), "[values] has no value for the state function '" + problem_.state_functions[i] +
+                                 "': give all of them or none");
+      problem_.state_values.push_back(std::move(*values[i]));
     }
   }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "deprit/engine/averaging.hpp"
+#include "deprit/io/formula.hpp"
 #include "deprit/io/latex.hpp"
 #include "deprit/kernel/calculus.hpp"
 
@@ -75,6 +76,10 @@ struct Problem {
   std::vector<std::string> state_functions;  // in symbol order
   std::vector<std::pair<std::string, std::string>> pairs;  // canonical pairs (angle, momentum)
   std::vector<StateFunctionRule> state_function_rules;
+  // The value of each state function (in the order of state_functions) as a formula in the
+  // symbols, e.g. cI = L/M, sI = sqrt(1 - cI^2): the engine needs only the derivatives,
+  // propagation the values. Empty when the model gives none.
+  std::vector<Formula> state_values;
   std::vector<Series> hamiltonian;  // H_0, H_1, … with H = Σ εᵐ/m! H_m
   // True when every H_m beyond the listed ones is zero; false when they are unknown (a
   // truncated expansion), and then a theory of an order above the last listed H_m is refused.

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <iostream>
 
+#include "arguments.hpp"
 #include "compare.hpp"
 #include "deprit/emit/cpp.hpp"
 #include "deprit/io/directory_lock.hpp"
@@ -33,6 +34,11 @@
 
 namespace {
 using namespace deprit;
+using cli::finite_number;
+using cli::number;
+using cli::numbers_of;
+using cli::read_times;
+using cli::shortened;
 
 struct GenerateOptions {
   int order = 4;
@@ -69,13 +75,6 @@ struct MeanOptions {
   std::string spin = "axial";
   bool json = false;
 };
-
-// The shortest decimal that reads back as v.
-std::string number(double v) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-  return std::string(buffer, end);
-}
 
 // The double-averaged initial state of one of the paper's cases (Section 4).
 void mean(const MeanOptions& o, bool quiet) {
@@ -206,9 +205,6 @@ void latex_document(const LatexOptions& o, bool quiet) {
     throw std::runtime_error(std::to_string(overfull) + " overfull boxes in " + pdf.string());
 }
 
-// --times holds one number per line: 256 MiB is some 15 million times.
-constexpr std::size_t kMaxTimesBytes = std::size_t(256) << 20;
-
 struct PropagateOptions {
   std::string case_name, state, params, input, times_file, out, terms = "full", method = "newton";
   int order = 4;
@@ -216,57 +212,6 @@ struct PropagateOptions {
   std::string spin = "axial";
   int steps = 100;
 };
-
-// For messages: an argument as given, its middle elided past 24 characters.
-std::string shortened(std::string_view text) {
-  if (text.size() <= 24) return std::string(text);
-  return std::string(text.substr(0, 10)) + "..." + std::string(text.substr(text.size() - 6)) + " (" +
-         std::to_string(text.size()) + " characters)";
-}
-
-// The whole of `text` as a finite double (no leading '+', no trailing characters), or nothing.
-std::optional<double> finite_number(std::string_view text) {
-  double x = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(x)) return std::nullopt;
-  return x;
-}
-
-// A --times file: one time in seconds per line, blank lines and surrounding blanks ignored.
-std::vector<double> read_times(const std::string& path) {
-  const std::string text = read_input_file(path, {kMaxTimesBytes});
-  std::vector<double> times;
-  std::size_t line_start = 0;
-  for (std::size_t n = 1; line_start < text.size(); ++n) {
-    std::size_t line_end = text.find('\n', line_start);
-    if (line_end == std::string::npos) line_end = text.size();
-    std::string_view line(text.data() + line_start, line_end - line_start);
-    line_start = line_end + 1;
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string_view::npos) continue;
-    line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
-    const auto t = finite_number(line);
-    if (!t) throw std::invalid_argument(path + ":" + std::to_string(n) + ": expected a finite time in seconds, got '" +
-                                        shortened(line) + "'");
-    times.push_back(*t);
-  }
-  if (times.empty()) throw std::invalid_argument(path + " holds no times");
-  return times;
-}
-
-std::vector<double> numbers_of(const std::string& text, std::size_t count, const char* what) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto x = finite_number(item);
-    if (!x) throw std::invalid_argument(std::string(what) + ": '" + shortened(item) + "' is not a finite number");
-    v.push_back(*x);
-  }
-  if (v.size() != count)
-    throw std::invalid_argument(std::string(what) + " needs " + std::to_string(count) + " comma-separated numbers");
-  return v;
-}
 
 // The osculating state along the theory, as CSV.
 void propagate(const PropagateOptions& o, bool quiet) {

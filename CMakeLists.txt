@@ -63,14 +63,15 @@ add_library(deprit
   src/model/problem.cpp
   src/model/cases.cpp
   src/model/theory_document.cpp
-  src/numerics/comparison.cpp
-  src/numerics/rigid_body.cpp
+  src/model/comparison.cpp
+  src/model/rigid_body.cpp
+  src/numerics/theory_layout.cpp
 )
 add_library(deprit::deprit ALIAS deprit)
 target_include_directories(deprit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-# The quad reference integration (src/numerics/comparison.cpp) is
+# The quad reference integration (src/model/comparison.cpp) is
 # boost::multiprecision::float128, GCC's __float128, whose functions are in libquadmath.
 target_link_libraries(deprit PUBLIC GMP::gmpxx Boost::headers quadmath PRIVATE $<BUILD_INTERFACE:deprit_warnings>)
 target_link_libraries(deprit PUBLIC Eigen3::Eigen)

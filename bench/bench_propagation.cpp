@@ -30,11 +30,10 @@
 #include <unistd.h>
 
 #include "deprit/io/json.hpp"
+#include "deprit/model/attitude_integration.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/cases.hpp"
-#include "deprit/numerics/comparison.hpp"
-#include "deprit/numerics/integrator.hpp"
-#include "deprit/numerics/propagator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
+#include "deprit/model/comparison.hpp"
 #include "theory.hpp"   // order 4: codegen/order-4, namespace deprit_theory
 #include "theory8.hpp"  // order 8: emitted at build time, namespace deprit_theory8
 
@@ -62,6 +61,8 @@ const SeriesDocument& document(int order) {
 
 template <Variant V>
 auto make_theory() {
+  using attitude::CompiledTheory;
+  using attitude::InterpretedTheory;
   if constexpr (V == Variant::compiled4) return CompiledTheory<deprit_theory::Module, double>();
   else if constexpr (V == Variant::tables4) return CompiledTheory<deprit_theory::Module, double, CompiledPath::tables>();
   else if constexpr (V == Variant::interpreted4) return InterpretedTheory<double>(document(4));
@@ -72,7 +73,7 @@ auto make_theory() {
 template <Variant V>
 using Propagator = AttitudePropagator<double, decltype(make_theory<V>())>;
 
-using Rates = CompiledRates<deprit_theory::Module>;  // straight-line equations of motion (2.10)
+using Rates = attitude::CompiledRates<deprit_theory::Module>;  // straight-line equations of motion (2.10)
 
 // Odeint's dense-output Dormand–Prince 5(4) (make_dense_output), the states at the given
 // times interpolated. Near J = 0 a trial stage can leave |N| < M, where the rates are NaN;

@@ -7,9 +7,8 @@
 
 #include "deprit/io/json.hpp"
 #include "deprit/model/cases.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/theory.hpp"
-#include "deprit/numerics/propagator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
 
 namespace {
 using namespace deprit;
@@ -22,7 +21,8 @@ struct Printed {
 AndoyerState<double> paper_mean(const attitude::PaperCase& c, Gauge gauge) {
   const attitude::Theory theory = attitude::build_theory(4, gauge, {}, true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
-  AttitudePropagator<double, InterpretedTheory<double>> p(InterpretedTheory<double>(doc), c.parameters, c.osculating);
+  AttitudePropagator<double, attitude::InterpretedTheory<double>> p(attitude::InterpretedTheory<double>(doc), c.parameters,
+                                                                    c.osculating);
   return p.mean();
 }
 

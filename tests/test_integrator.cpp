@@ -8,16 +8,16 @@
 #include "deprit/io/json.hpp"
 #include "deprit/kernel/evaluate.hpp"
 #include "deprit/model/attitude.hpp"
+#include "deprit/model/attitude_integration.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/cases.hpp"
-#include "deprit/numerics/comparison.hpp"
-#include "deprit/numerics/integrator.hpp"
+#include "deprit/model/comparison.hpp"
 #include "deprit/numerics/rate_evaluator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
 #include "theory.hpp"
 
 namespace {
 using namespace deprit;
-using Rates = CompiledRates<deprit_theory::Module>;
+using Rates = attitude::CompiledRates<deprit_theory::Module>;
 using Quad = boost::multiprecision::float128;
 
 // The emitted rate_ell … rate_N in any floating type T (CompiledRates is double only).
@@ -127,7 +127,7 @@ TEST(Integrator, FourthOrderTheoryFollowsTheIntegrationOverAnOrbit) {
   // integration; the secular terms alone miss the periodic motion by orders of magnitude
   // more (about a degree in μ and ν for test1).
   const auto c = attitude::paper_case("test1");
-  AttitudePropagator<double, CompiledTheory<deprit_theory::Module, double>> theory({}, c.parameters, c.osculating);
+  AttitudePropagator<double, attitude::CompiledTheory<deprit_theory::Module, double>> theory({}, c.parameters, c.osculating);
   const std::vector<double> times = {0.25 * c.orbital_period, 0.5 * c.orbital_period, c.orbital_period};
   const auto numerical = integrate_andoyer(Rates(c.parameters), vector_of(c.osculating), times);
   double full = 0, secular = 0;
@@ -157,7 +157,7 @@ TEST(Integrator, QuadAgreesWithDoubleToDoublesAccuracy) {
 }
 
 TEST(Integrator, QuadTwoToleranceBoundIsFarBelowDoubles) {
-  // The reference's error bound of deprit compare (src/numerics/comparison.cpp): the same
+  // The reference's error bound of deprit compare (src/model/comparison.cpp): the same
   // integration at a tolerance 100 times looser and 0.7 of the phase per step.
   const auto c = attitude::paper_case("test1");
   std::vector<double> times;
@@ -315,9 +315,9 @@ TEST(RateEvaluator, EqualsTheSeriesEvaluatorAtRandomStates) {
   std::vector<const Series*> list;
   for (std::size_t v = 0; v < 6; ++v) list.push_back(series[v] = &equations[v].second);
   const SeriesEvaluator<long double> reference(list);
-  const RateEvaluator<long double> grouped(
+  const RateEvaluator<long double, kAttitudeSymbols, 3> grouped(
       series, {{3, (long double)p.n}, {4, (long double)p.kappa}, {5, (long double)p.a1}, {6, (long double)p.a3}});
-  const RateEvaluator<double> grouped_double(series, {{3, p.n}, {4, p.kappa}, {5, p.a1}, {6, p.a3}});
+  const RateEvaluator<double, kAttitudeSymbols, 3> grouped_double(series, {{3, p.n}, {4, p.kappa}, {5, p.a1}, {6, p.a3}});
   const AttitudeParameters<long double> q{p.a1, p.a3, p.n, p.kappa};
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> angle(-10, 10), ratio(-0.95, 0.95), M(0.5, 2);
@@ -337,7 +337,7 @@ TEST(RateEvaluator, EqualsTheSeriesEvaluatorAtRandomStates) {
       EXPECT_LE(std::fabs(got_d[v] - want[v]), 1e-14L * scale) << "state " << k << ", rate " << v;
     }
   }
-  EXPECT_THROW(RateEvaluator<double>(series, {{11, 1.0}}), std::invalid_argument);
+  EXPECT_THROW((RateEvaluator<double, kAttitudeSymbols, 3>(series, {{11, 1.0}})), std::invalid_argument);
 }
 
 TEST(Comparison, ExtendedReferenceAgreesWithQuad) {

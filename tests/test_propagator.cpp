@@ -7,16 +7,15 @@
 #include <limits>
 
 #include "deprit/io/json.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/cases.hpp"
-#include "deprit/numerics/propagator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
 #include "theory.hpp"
 
 namespace {
 using namespace deprit;
 using mp50 = boost::multiprecision::cpp_bin_float_50;
 template <class T>
-using Compiled = CompiledTheory<deprit_theory::Module, T>;
+using Compiled = attitude::CompiledTheory<deprit_theory::Module, T>;
 
 double distance(const AndoyerState<double>& a, const AndoyerState<double>& b) {
   double d = 0;
@@ -49,8 +48,8 @@ TEST(Propagator, CompiledAndInterpretedTheoriesAgree) {
   const auto doc = read_series_file(DEPRIT_THEORY_JSON);
   const auto c = attitude::paper_case("test1");
   AttitudePropagator<double, Compiled<double>> compiled({}, c.parameters, c.osculating);
-  AttitudePropagator<double, InterpretedTheory<double>> interpreted(InterpretedTheory<double>(doc), c.parameters,
-                                                                    c.osculating);
+  AttitudePropagator<double, attitude::InterpretedTheory<double>> interpreted(attitude::InterpretedTheory<double>(doc),
+                                                                              c.parameters, c.osculating);
   for (double t : {0.0, 0.37 * c.orbital_period, 30 * c.orbital_period}) {
     for (auto terms : {TheoryTerms::secular, TheoryTerms::full}) {
       const auto a = compiled.state(t, terms).as_array(), b = interpreted.state(t, terms).as_array();
@@ -62,16 +61,16 @@ TEST(Propagator, CompiledAndInterpretedTheoriesAgree) {
 
 TEST(Propagator, DoubleUsesTheStraightLineCodeOtherTypesTheTables) {
   EXPECT_TRUE(Compiled<double>().straight_line());
-  EXPECT_FALSE((CompiledTheory<deprit_theory::Module, double, CompiledPath::tables>().straight_line()));
+  EXPECT_FALSE((attitude::CompiledTheory<deprit_theory::Module, double, CompiledPath::tables>().straight_line()));
   EXPECT_FALSE(Compiled<long double>().straight_line());
   EXPECT_FALSE(Compiled<mp50>().straight_line());
   const auto c = attitude::paper_case("test1");
-  EXPECT_TRUE(CompiledRates<deprit_theory::Module>(c.parameters).straight_line());
-  EXPECT_FALSE((CompiledRates<deprit_theory::Module, CompiledPath::tables>(c.parameters).straight_line()));
+  EXPECT_TRUE(attitude::CompiledRates<deprit_theory::Module>(c.parameters).straight_line());
+  EXPECT_FALSE((attitude::CompiledRates<deprit_theory::Module, CompiledPath::tables>(c.parameters).straight_line()));
 }
 
 TEST(Propagator, StraightLineAndTablePathsAgree) {
-  using Tables = CompiledTheory<deprit_theory::Module, double, CompiledPath::tables>;
+  using Tables = attitude::CompiledTheory<deprit_theory::Module, double, CompiledPath::tables>;
   for (const char* name : {"test1", "test2"}) {
     const auto c = attitude::paper_case(name);
     AttitudePropagator<double, Compiled<double>> fast({}, c.parameters, c.osculating);
@@ -83,8 +82,8 @@ TEST(Propagator, StraightLineAndTablePathsAgree) {
       const auto a = fast.state(t).as_array(), b = tables.state(t).as_array();
       for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-12 * (1 + std::fabs(b[i]))) << name << " " << i << " at " << t;
     }
-    const CompiledRates<deprit_theory::Module> rf(c.parameters);
-    const CompiledRates<deprit_theory::Module, CompiledPath::tables> rt(c.parameters);
+    const attitude::CompiledRates<deprit_theory::Module> rf(c.parameters);
+    const attitude::CompiledRates<deprit_theory::Module, CompiledPath::tables> rt(c.parameters);
     const auto x = c.osculating.as_array();
     const auto a = rf(x), b = rt(x);
     for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-15 * (std::fabs(b[i]) + 1)) << name << " rate " << i;

@@ -14,8 +14,8 @@
 #include "deprit/kernel/evaluate.hpp"
 #include "deprit/model/attitude.hpp"
 #include "deprit/model/cases.hpp"
-#include "deprit/numerics/integrator.hpp"
-#include "deprit/numerics/rigid_body.hpp"
+#include "deprit/model/attitude_integration.hpp"
+#include "deprit/model/rigid_body.hpp"
 #include "paper_equations.hpp"
 
 namespace {

@@ -9,12 +9,12 @@
 // (docs/examples/CMakeLists.txt: find_package(deprit) and deprit_add_theory().)
 #include <cstdio>
 
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/cases.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
 #include "theory.hpp"  // the emitted module
 
 int main() {
-  using Theory = deprit::CompiledTheory<deprit_theory::Module, double>;
+  using Theory = deprit::attitude::CompiledTheory<deprit_theory::Module, double>;
   const auto c = deprit::attitude::paper_case("test1");
   const deprit::AttitudePropagator<double, Theory> p({}, c.parameters, c.osculating);
   std::printf("mean elements: ell'' = %.12f, mu'' = %.12f, nu'' = %.12f\n", p.mean().ell, p.mean().mu, p.mean().nu);

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "deprit/numerics/comparison.hpp"
+#include "deprit/model/comparison.hpp"
 
 namespace deprit::cli {
 

@@ -29,8 +29,7 @@
 #include "deprit/model/cases.hpp"
 #include "deprit/model/theory.hpp"
 #include "deprit/model/theory_document.hpp"
-#include "deprit/numerics/propagator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 
 namespace {
 using namespace deprit;
@@ -82,8 +81,8 @@ void mean(const MeanOptions& o, bool quiet) {
   const attitude::Theory theory = attitude::build_theory(o.order, parse_gauge(o.gauge), progress_printer(quiet), true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
   const MeanMethod method = o.method == "series" ? MeanMethod::series : MeanMethod::newton;
-  AttitudePropagator<double, InterpretedTheory<double>> p(InterpretedTheory<double>(doc), c.parameters, c.osculating,
-                                                          method);
+  using Interpreted = attitude::InterpretedTheory<double>;
+  AttitudePropagator<double, Interpreted> p(Interpreted(doc), c.parameters, c.osculating, method);
   const AndoyerState<double>& m = p.mean();
   const auto& f = p.frequencies();
   const auto& q = c.parameters;
@@ -282,8 +281,9 @@ void propagate(const PropagateOptions& o, bool quiet) {
   if (!o.out.empty()) file.emplace(o.out);
   const attitude::Theory theory = attitude::build_theory(o.order, Gauge::zero_mean, progress_printer(quiet), true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
-  AttitudePropagator<double, InterpretedTheory<double>> p(InterpretedTheory<double>(doc), params, state,
-                                                          o.method == "series" ? MeanMethod::series : MeanMethod::newton);
+  using Interpreted = attitude::InterpretedTheory<double>;
+  AttitudePropagator<double, Interpreted> p(Interpreted(doc), params, state,
+                                            o.method == "series" ? MeanMethod::series : MeanMethod::newton);
   for (const auto& w : p.warnings()) std::cerr << "deprit: warning: " << w << "\n";
   const TheoryTerms terms = o.terms == "secular" ? TheoryTerms::secular : TheoryTerms::full;
   auto row = [&](double t) {

@@ -15,7 +15,7 @@
 
 #include <string>
 
-#include "deprit/numerics/propagator.hpp"
+#include "deprit/model/attitude_state.hpp"
 
 namespace deprit::attitude {
 

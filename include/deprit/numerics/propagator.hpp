@@ -1,259 +1,345 @@
-// Attitude propagation with the double-averaged theory: osculating Andoyer elements →
-// mean (double-averaged) elements at the epoch, linear motion along the secular
-// frequencies (3.8), and back to osculating elements through the direct transformation
-// equations of both Lie transforms.
+// Propagation with an averaged theory of P canonical pairs: the osculating state → the mean
+// state at the epoch through every stage's inverse transformation, refined by Newton's
+// method on the direct ones; the mean angles move along the secular frequencies; the
+// osculating state at a time t comes back through the direct transformations.
 //
-// The theory is reached through an Evaluator, so that the same propagator runs on the
-// compiled C++ module (CompiledTheory, fast) or on the series themselves
-// (InterpretedTheory, any order, no compilation). An Evaluator provides
-//   std::array<T, 6> delta(int stage, bool direct, const std::array<T, 11>& symbols,
-//                          const std::array<T, 3>& angles) const;   // Δ(ℓ, μ, ν, L, M, N)
-//   std::array<T, 3> frequencies(symbols, angles) const;             // n_μ, n_ν, n_ℓ
-// with the symbols in the interchange order M, N, L, n, kappa, a1, a3, cI, sI, cJ, sJ, and
-// optionally
-//   using FixedDelta = …;   // callable as FixedDelta(angles) -> std::array<T, 6>
-//   std::optional<FixedDelta> fixed_delta(int stage, bool direct, symbols) const;
-// Δ at fixed symbols as a function of the angles alone (CompiledTheory in double): along a
-// trajectory the mean momenta are constant, so the second transformation's coefficients
-// are computed once, in the constructor.
+// A state is a CanonicalState<T, P>: the angles q₁ … q_P, then the momenta p₁ … p_P, in
+// the problem's canonical-pair order. Two policies make the propagator generic:
+//
+// * Coordinates, the problem's side (PropagationCoordinates):
+//     std::size_t symbol_count() const;
+//     void symbols(const CanonicalState<T, P>& x, std::span<T> out) const;
+//   the values of the series' symbols at a state, in the symbol order of the series,
+//   throwing std::domain_error with a clear message for a state outside the theory's domain.
+//   Optionally (detected)
+//     void check(const CanonicalState<T, P>& x) const;   // the domain check alone
+//   which the propagator calls where it needs no symbols, and a Newton chart
+//     std::array<T, 2P> to_chart(const CanonicalState<T, P>&) const;
+//     CanonicalState<T, P> from_chart(const std::array<T, 2P>&) const;
+//     T chart_step(std::size_t j, const std::array<T, 2P>& u) const;  // the difference step in u_j
+//   in which the mean state is solved for: coordinates u whose difference steps cannot
+//   leave the domain where the state's own coordinates could. Without one the chart is the
+//   identity, with step ∛ε·max(1, |u_j|).
+//
+// * Evaluator, the theory's side (TheoryEvaluator; theory_evaluator.hpp has the interpreted
+//   and the compiled ones):
+//     int stages() const;
+//     std::array<T, 2P> delta(int stage, bool direct, std::span<const T> symbols,
+//                             const std::array<T, P>& angles) const;  // Δ of the coordinates
+//     std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const;
+//   the frequencies dq_i/dt = n_<q_i> in pair order, and optionally
+//     using FixedDelta = …;   // callable as FixedDelta(angles) -> std::array<T, 2P>
+//     std::optional<FixedDelta> fixed_delta(int stage, bool direct, std::span<const T> symbols) const;
+//   Δ at fixed symbols as a function of the angles alone: along a trajectory the mean
+//   momenta are constant, so the last stage's direct transformation — the first applied to
+//   the mean state — has its coefficients computed once, in the constructor.
+//
+// The stages are numbered 1 … S in the order of the averaging: the inverse transformations
+// are applied stage 1 first, the direct ones stage S first. A state a transformation made
+// that is outside the domain is reported as kLeavesDomain, not as the user's error; every
+// non-finite value is a std::domain_error, never a silent NaN.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 #include <limits>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <vector>
+#include <utility>
+
+#include "deprit/kernel/key.hpp"
 
 namespace deprit {
 
-namespace detail {
-template <class Evaluator, class T>
-concept HasFixedDelta = requires(const Evaluator& e, const std::array<T, 11>& s, const std::array<T, 3>& a) {
-  typename Evaluator::FixedDelta;
-  { e.fixed_delta(2, true, s) } -> std::same_as<std::optional<typename Evaluator::FixedDelta>>;
-  { (*e.fixed_delta(2, true, s))(a) } -> std::same_as<std::array<T, 6>>;
-};
-struct NoFixedDelta {};
-template <class Evaluator, class T>
-struct FixedDeltaOf {
-  using type = NoFixedDelta;
-};
-template <class Evaluator, class T>
-  requires HasFixedDelta<Evaluator, T>
-struct FixedDeltaOf<Evaluator, T> {
-  using type = typename Evaluator::FixedDelta;
-};
-}  // namespace detail
-
-template <class T>
-struct AndoyerState {
-  T ell, mu, nu, L, M, N;  // ℓ = λ − n t: the node angle in the orbital rotating frame
-
-  std::array<T, 6> as_array() const { return {ell, mu, nu, L, M, N}; }
-  static AndoyerState from_array(const std::array<T, 6>& x) { return {x[0], x[1], x[2], x[3], x[4], x[5]}; }
-};
-
-template <class T>
-struct AttitudeParameters {
-  T a1, a3, n, kappa;  // a₁ = 1/A, a₃ = 1/C, mean motion, κ = −Gm₁(C − A)/(2a³)
-};
+// The angles q₁ … q_P, then the momenta p₁ … p_P, in canonical-pair order.
+template <class T, std::size_t P>
+using CanonicalState = std::array<T, 2 * P>;
 
 enum class MeanMethod {
   newton,  // invert the truncated direct transformations numerically (the default)
   series,  // evaluate the truncated inverse series
 };
 enum class TheoryTerms {
-  secular,  // the mean elements moving along the secular frequencies
-  full,     // plus the periodic terms of both transformations
+  secular,  // the mean state moving along the secular frequencies
+  full,     // plus the periodic terms of every transformation
 };
 
-// Throws std::domain_error for a state the theory cannot take: a non-finite value, M ≤ 0,
-// or sin I = 0 or sin J = 0 (|L| ≥ M or |N| ≥ M), where Andoyer variables are singular.
-template <class T>
-void check_andoyer(const AndoyerState<T>& s, const AttitudeParameters<T>& p) {
-  using std::abs;
-  using std::isfinite;
-  const std::array<std::pair<const char*, T>, 10> values = {{{"ell", s.ell}, {"mu", s.mu}, {"nu", s.nu}, {"L", s.L},
-                                                              {"M", s.M}, {"N", s.N}, {"a1", p.a1}, {"a3", p.a3},
-                                                              {"n", p.n}, {"kappa", p.kappa}}};
-  for (const auto& [name, v] : values)
-    if (!isfinite(v)) throw std::domain_error(std::string(name) + " is not finite");
-  if (!(s.M > 0)) throw std::domain_error("M must be positive");
-  if (!(abs(s.L) < s.M)) throw std::domain_error("sin I = 0 (|L| >= M): Andoyer variables are singular there");
-  if (!(abs(s.N) < s.M)) throw std::domain_error("sin J = 0 (|N| >= M): Andoyer variables are singular there");
-}
-
-// The series' symbols at a state: M, N, L, n, kappa, a1, a3, cI, sI, cJ, sJ.
-template <class T>
-std::array<T, 11> andoyer_symbols(const AndoyerState<T>& s, const AttitudeParameters<T>& p) {
-  using std::sqrt;
-  const T cI = s.L / s.M, cJ = s.N / s.M;
-  return {s.M, s.N, s.L, p.n, p.kappa, p.a1, p.a3, cI, sqrt(1 - cI * cI), cJ, sqrt(1 - cJ * cJ)};
-}
-
-// What a transformation computed, as opposed to the user's state: a failure of check_andoyer
-// there is the theory's, and saying "sin I = 0" would blame an input value that is fine.
+// What a transformation computed, as opposed to the user's state: a domain failure there is
+// the theory's, and naming the coordinate would blame an input value that is fine.
 inline constexpr const char* kLeavesDomain = "the theory's transformation leaves its domain at this input";
 
+template <class C, class T, std::size_t P>
+concept PropagationCoordinates = requires(const C& c, const CanonicalState<T, P>& x, std::span<T> out) {
+  { c.symbol_count() } -> std::convertible_to<std::size_t>;
+  c.symbols(x, out);
+};
+
+template <class C, class T, std::size_t P>
+concept HasDomainCheck = requires(const C& c, const CanonicalState<T, P>& x) { c.check(x); };
+
+template <class C, class T, std::size_t P>
+concept HasNewtonChart = requires(const C& c, const CanonicalState<T, P>& x, const std::array<T, 2 * P>& u,
+                                  std::size_t j) {
+  { c.to_chart(x) } -> std::same_as<std::array<T, 2 * P>>;
+  { c.from_chart(u) } -> std::same_as<CanonicalState<T, P>>;
+  { c.chart_step(j, u) } -> std::convertible_to<T>;
+};
+
+template <class E, class T, std::size_t P>
+concept TheoryEvaluator = requires(const E& e, int stage, bool direct, std::span<const T> s, const std::array<T, P>& a) {
+  { e.stages() } -> std::convertible_to<int>;
+  { e.delta(stage, direct, s, a) } -> std::same_as<std::array<T, 2 * P>>;
+  { e.frequencies(s, a) } -> std::same_as<std::array<T, P>>;
+};
+
+template <class E, class T, std::size_t P>
+concept HasFixedDelta = requires(const E& e, std::span<const T> s, const std::array<T, P>& a) {
+  typename E::FixedDelta;
+  { e.fixed_delta(1, true, s) } -> std::same_as<std::optional<typename E::FixedDelta>>;
+  { (*e.fixed_delta(1, true, s))(a) } -> std::same_as<std::array<T, 2 * P>>;
+};
+
+namespace detail {
+struct NoFixedDelta {};
+template <class E, class T, std::size_t P>
+struct FixedDeltaOf {
+  using type = NoFixedDelta;
+};
+template <class E, class T, std::size_t P>
+  requires HasFixedDelta<E, T, P>
+struct FixedDeltaOf<E, T, P> {
+  using type = typename E::FixedDelta;
+};
+
+// The symbols' values at one state, on the stack (at most kMaxSymbols of them).
 template <class T>
-void check_transformed(const AndoyerState<T>& s, const AttitudeParameters<T>& p) {
-  try {
-    check_andoyer(s, p);
-  } catch (const std::domain_error&) {
-    throw std::domain_error(kLeavesDomain);
-  }
-}
+struct SymbolValues {
+  std::array<T, kMaxSymbols> values;
+  std::size_t count = 0;
+  std::span<T> span() { return {values.data(), count}; }
+  std::span<const T> view() const { return {values.data(), count}; }
+};
+}  // namespace detail
 
-template <class T, class Evaluator>
-class AttitudePropagator {
+template <class T, class Evaluator, class Coordinates, std::size_t P>
+  requires TheoryEvaluator<Evaluator, T, P> && PropagationCoordinates<Coordinates, T, P>
+class Propagator {
  public:
-  // The osculating state at t = 0. Throws std::domain_error (see check_andoyer), also
-  // when a transformation leaves the domain or Newton's iteration does not converge.
-  AttitudePropagator(Evaluator theory, const AttitudeParameters<T>& parameters, const AndoyerState<T>& osculating,
-                     MeanMethod method = MeanMethod::newton)
-      : theory_(std::move(theory)), p_(parameters), osculating_(osculating) {
-    using std::abs;
-    check_andoyer(osculating, p_);
-    const T ratio = abs(p_.n / (p_.a1 * osculating.M));
-    if (ratio > T(0.1))
-      warnings_.push_back("the spin is not fast compared with the orbit (n/(a1 M) = " + std::to_string(double(ratio)) +
-                          "): the theory assumes it is");
-    // Osculating → mean through both inverse series: the method `series`, and Newton's start.
-    mean_ = apply(2, false, apply(1, false, osculating));
+  using State = CanonicalState<T, P>;
+  using Chart = std::array<T, 2 * P>;
+
+  // The osculating state at t = 0. Throws std::domain_error: the Coordinates' own message
+  // for a state outside the domain, kLeavesDomain when a transformation leaves it, and
+  // Newton's failures; std::invalid_argument for a theory without stages or more symbols
+  // than kMaxSymbols.
+  Propagator(Evaluator theory, Coordinates coordinates, const State& osculating, MeanMethod method = MeanMethod::newton)
+      : theory_(std::move(theory)), coordinates_(std::move(coordinates)), osculating_(osculating) {
+    stages_ = theory_.stages();
+    if (stages_ < 1) throw std::invalid_argument("the theory has no transformation stages");
+    count_ = coordinates_.symbol_count();
+    if (count_ > kMaxSymbols)
+      throw std::invalid_argument("the problem has " + std::to_string(count_) + " symbols, more than " +
+                                  std::to_string(kMaxSymbols));
+    {
+      detail::SymbolValues<T> s{};
+      s.count = count_;
+      coordinates_.symbols(osculating_, s.span());  // the user's state: its own message
+    }
+    // Osculating → mean through every inverse series: the method `series`, and Newton's start.
+    mean_ = osculating_;
+    for (int stage = 1; stage <= stages_; ++stage) mean_ = apply(stage, false, mean_);
     if (method == MeanMethod::newton) mean_ = invert_direct(mean_);
-    const auto f = theory_.frequencies(andoyer_symbols(mean_, p_), angles(mean_));
-    frequencies_ = {f[0], f[1], f[2]};
-    if constexpr (detail::HasFixedDelta<Evaluator, T>) stage2_ = theory_.fixed_delta(2, true, andoyer_symbols(mean_, p_));
+    const auto s = transformed_symbols(mean_);
+    frequencies_ = theory_.frequencies(s.view(), angles(mean_));
+    for (const T& f : frequencies_)
+      if (!finite(f)) throw std::domain_error("the secular frequencies are not finite at the mean state");
+    if constexpr (HasFixedDelta<Evaluator, T, P>) last_ = theory_.fixed_delta(stages_, true, s.view());
   }
 
-  const AndoyerState<T>& mean() const { return mean_; }
-  const AndoyerState<T>& osculating_at_epoch() const { return osculating_; }
-  // n_μ, n_ν, n_ℓ of (3.9) at the mean elements.
-  const std::array<T, 3>& frequencies() const { return frequencies_; }
-  const AttitudeParameters<T>& parameters() const { return p_; }
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  const State& mean() const { return mean_; }
+  const State& osculating_at_epoch() const { return osculating_; }
+  // dq_i/dt = n_<q_i> at the mean state, in pair order.
+  const std::array<T, P>& frequencies() const { return frequencies_; }
+  const Evaluator& theory() const { return theory_; }
+  const Coordinates& coordinates() const { return coordinates_; }
+  int stages() const { return stages_; }
   int newton_iterations() const { return iterations_; }
 
-  // The mean elements at time t (3.8).
-  AndoyerState<T> mean_at(const T& t) const {
-    AndoyerState<T> m = mean_;
-    m.mu += frequencies_[0] * t;
-    m.nu += frequencies_[1] * t;
-    m.ell += frequencies_[2] * t;
+  // The mean state at time t: the angles moved along the frequencies. std::domain_error
+  // if it is not finite.
+  State mean_at(const T& t) const {
+    State m = mean_;
+    for (std::size_t i = 0; i < P; ++i) m[i] += frequencies_[i] * t;
+    require_finite(m, "the mean state is not finite at this time");
     return m;
   }
-  // The state at time t: the mean elements (secular) or the osculating ones (full).
-  AndoyerState<T> state(const T& t, TheoryTerms terms = TheoryTerms::full) const {
-    const AndoyerState<T> m = mean_at(t);
+  // The state at time t: the mean state (secular) or the osculating one (full).
+  State state(const T& t, TheoryTerms terms = TheoryTerms::full) const {
+    const State m = mean_at(t);
     if (terms == TheoryTerms::secular) return m;
-    if constexpr (detail::HasFixedDelta<Evaluator, T>) {
-      // m has the momenta of mean_: the second transformation's coefficients at them are
-      // stage2_'s, and the result is that of direct(m) to the bit.
-      if (stage2_) {
-        check_transformed(m, p_);
-        const auto d = (*stage2_)(angles(m));
-        auto x = m.as_array();
-        for (std::size_t i = 0; i < 6; ++i) x[i] += d[i];
-        return apply(1, true, AndoyerState<T>::from_array(x));
+    if constexpr (HasFixedDelta<Evaluator, T, P>) {
+      // m has the momenta of mean_: the last stage's coefficients at them are last_'s, and
+      // the result is that of direct(m) to the bit.
+      if (last_) {
+        check_transformed(m);
+        const auto d = (*last_)(angles(m));
+        State x = m;
+        for (std::size_t i = 0; i < 2 * P; ++i) x[i] += d[i];
+        for (int stage = stages_ - 1; stage >= 1; --stage) x = apply(stage, true, x);
+        require_finite(x, kLeavesDomain);
+        return x;
       }
     }
     return direct(m);
   }
-  // λ = ℓ + n t, the node longitude in the inertial frame.
-  T lambda(const AndoyerState<T>& s, const T& t) const { return s.ell + p_.n * t; }
 
-  // Mean → osculating through both direct transformations.
-  AndoyerState<T> direct(const AndoyerState<T>& mean) const { return apply(1, true, apply(2, true, mean)); }
-
- private:
-  static std::array<T, 3> angles(const AndoyerState<T>& s) { return {s.ell, s.mu, s.nu}; }
-
-  // s is the checked input or what a transformation made of it.
-  AndoyerState<T> apply(int stage, bool direct, const AndoyerState<T>& s) const {
-    check_transformed(s, p_);
-    const auto d = theory_.delta(stage, direct, andoyer_symbols(s, p_), angles(s));
-    auto x = s.as_array();
-    for (std::size_t i = 0; i < 6; ++i) x[i] += d[i];
-    return AndoyerState<T>::from_array(x);
+  // Mean → osculating through every direct transformation, stage S first.
+  State direct(const State& mean) const {
+    State x = mean;
+    for (int stage = stages_; stage >= 1; --stage) x = apply(stage, true, x);
+    require_finite(x, kLeavesDomain);
+    return x;
   }
 
-  // Newton's method on direct(mean) = osculating, with a central-difference Jacobian: the
-  // propagator evaluated at the epoch then returns the osculating state to rounding. The
-  // unknowns are (ℓ, μ, ν, I, M, J): a difference step in N or L could cross |N| = M near
-  // J = 0 (test1 has J = 10⁻³), a step in the inclination cannot.
-  AndoyerState<T> invert_direct(AndoyerState<T> guess) {
+ private:
+  static bool finite(const T& v) {
+    using std::isfinite;
+    return isfinite(v);
+  }
+  static void require_finite(const State& x, const char* message) {
+    for (const T& v : x)
+      if (!finite(v)) throw std::domain_error(message);
+  }
+  static std::array<T, P> angles(const State& x) {
+    std::array<T, P> a;
+    for (std::size_t i = 0; i < P; ++i) a[i] = x[i];
+    return a;
+  }
+
+  // The symbols at a state a transformation made: a domain failure there is the theory's.
+  detail::SymbolValues<T> transformed_symbols(const State& x) const {
+    detail::SymbolValues<T> s;
+    s.count = count_;
+    try {
+      coordinates_.symbols(x, s.span());
+    } catch (const std::domain_error&) {
+      throw std::domain_error(kLeavesDomain);
+    }
+    return s;
+  }
+  void check_transformed(const State& x) const {
+    if constexpr (HasDomainCheck<Coordinates, T, P>) {
+      try {
+        coordinates_.check(x);
+      } catch (const std::domain_error&) {
+        throw std::domain_error(kLeavesDomain);
+      }
+    } else {
+      static_cast<void>(transformed_symbols(x));
+    }
+  }
+
+  // x is the checked input or what a transformation made of it.
+  State apply(int stage, bool direct, const State& x) const {
+    const auto s = transformed_symbols(x);
+    const auto d = theory_.delta(stage, direct, s.view(), angles(x));
+    State y = x;
+    for (std::size_t i = 0; i < 2 * P; ++i) y[i] += d[i];
+    return y;
+  }
+
+  Chart to_chart(const State& x) const {
+    if constexpr (HasNewtonChart<Coordinates, T, P>) return coordinates_.to_chart(x);
+    else return x;
+  }
+  State from_chart(const Chart& u) const {
+    if constexpr (HasNewtonChart<Coordinates, T, P>) return coordinates_.from_chart(u);
+    else return u;
+  }
+  T chart_step(std::size_t j, const Chart& u) const {
+    if constexpr (HasNewtonChart<Coordinates, T, P>) {
+      return coordinates_.chart_step(j, u);
+    } else {
+      using std::abs;
+      using std::cbrt;
+      return cbrt(std::numeric_limits<T>::epsilon()) * std::max(T(1), T(abs(u[j])));
+    }
+  }
+
+  // Newton's method on direct(mean) = osculating in the chart's coordinates, with a
+  // central-difference Jacobian: the propagator evaluated at the epoch then returns the
+  // osculating state to rounding.
+  State invert_direct(const State& guess) {
     using std::abs;
-    using std::acos;
-    using std::cbrt;
-    using std::cos;
+    constexpr std::size_t n = 2 * P;
     const T eps = std::numeric_limits<T>::epsilon();
-    const auto target = osculating_.as_array();
-    auto to_state = [](const std::array<T, 6>& u) {
-      return AndoyerState<T>{u[0], u[1], u[2], u[4] * cos(u[3]), u[4], u[4] * cos(u[5])};
-    };
-    auto residual = [&](const std::array<T, 6>& u) {
-      auto r = direct(to_state(u)).as_array();
-      for (std::size_t i = 0; i < 6; ++i) r[i] -= target[i];
+    const State& target = osculating_;
+    auto residual = [&](const Chart& u) {
+      auto r = direct(from_chart(u));
+      for (std::size_t i = 0; i < n; ++i) r[i] -= target[i];
       return r;
     };
     T scale(0);
     for (const T& v : target) scale = std::max(scale, T(abs(v)));
-    std::array<T, 6> u = {guess.ell, guess.mu, guess.nu, acos(guess.L / guess.M), guess.M, acos(guess.N / guess.M)};
+    Chart u = to_chart(guess);
     for (iterations_ = 0; iterations_ < 30; ++iterations_) {
       const auto r = residual(u);
       T size(0);
       for (const T& v : r) size = std::max(size, T(abs(v)));
-      if (size <= 8 * eps * scale) return to_state(u);
-      std::array<std::array<T, 7>, 6> a;  // [Jacobian | −r]
-      for (std::size_t j = 0; j < 6; ++j) {
-        // Inclinations: a step well inside (0, π) whatever their size.
-        const T h = cbrt(eps) * (j == 3 || j == 5 ? std::min(T(1), T(abs(u[j]))) : std::max(T(1), T(abs(u[j]))));
+      if (size <= 8 * eps * scale) return from_chart(u);
+      std::array<std::array<T, n + 1>, n> a;  // [Jacobian | −r]
+      for (std::size_t j = 0; j < n; ++j) {
+        const T h = chart_step(j, u);
         auto up = u, down = u;
         up[j] += h;
         down[j] -= h;
         const auto ru = residual(up), rd = residual(down);
-        for (std::size_t i = 0; i < 6; ++i) a[i][j] = (ru[i] - rd[i]) / (2 * h);
+        for (std::size_t i = 0; i < n; ++i) a[i][j] = (ru[i] - rd[i]) / (2 * h);
       }
-      for (std::size_t i = 0; i < 6; ++i) a[i][6] = -r[i];
+      for (std::size_t i = 0; i < n; ++i) a[i][n] = -r[i];
       const auto step = solve(a);
-      for (std::size_t i = 0; i < 6; ++i) u[i] += step[i];
+      for (std::size_t i = 0; i < n; ++i) u[i] += step[i];
     }
     throw std::domain_error("mean elements: Newton's iteration did not converge");
   }
 
-  // Gaussian elimination with partial pivoting on a 6×6 system [A | b].
-  static std::array<T, 6> solve(std::array<std::array<T, 7>, 6> a) {
+  // Gaussian elimination with partial pivoting on a 2P × 2P system [A | b].
+  static Chart solve(std::array<std::array<T, 2 * P + 1>, 2 * P> a) {
     using std::abs;
-    for (std::size_t c = 0; c < 6; ++c) {
+    constexpr std::size_t n = 2 * P;
+    for (std::size_t c = 0; c < n; ++c) {
       std::size_t pivot = c;
-      for (std::size_t r = c + 1; r < 6; ++r)
+      for (std::size_t r = c + 1; r < n; ++r)
         if (abs(a[r][c]) > abs(a[pivot][c])) pivot = r;
-      if (a[pivot][c] == T(0)) throw std::domain_error("mean elements: singular Jacobian");
+      if (a[pivot][c] == T(0) || !finite(a[pivot][c])) throw std::domain_error("mean elements: singular Jacobian");
       std::swap(a[c], a[pivot]);
-      for (std::size_t r = c + 1; r < 6; ++r) {
+      for (std::size_t r = c + 1; r < n; ++r) {
         const T f = a[r][c] / a[c][c];
-        for (std::size_t k = c; k < 7; ++k) a[r][k] -= f * a[c][k];
+        for (std::size_t k = c; k < n + 1; ++k) a[r][k] -= f * a[c][k];
       }
     }
-    std::array<T, 6> x;
-    for (std::size_t c = 6; c-- > 0;) {
-      T v = a[c][6];
-      for (std::size_t k = c + 1; k < 6; ++k) v -= a[c][k] * x[k];
+    Chart x;
+    for (std::size_t c = n; c-- > 0;) {
+      T v = a[c][n];
+      for (std::size_t k = c + 1; k < n; ++k) v -= a[c][k] * x[k];
       x[c] = v / a[c][c];
     }
     return x;
   }
 
   Evaluator theory_;
-  AttitudeParameters<T> p_;
-  AndoyerState<T> osculating_;
-  AndoyerState<T> mean_{};
-  std::array<T, 3> frequencies_{};
-  std::optional<typename detail::FixedDeltaOf<Evaluator, T>::type> stage2_;  // Δ₂ at the mean momenta
-  std::vector<std::string> warnings_;
+  Coordinates coordinates_;
+  State osculating_;
+  State mean_{};
+  std::array<T, P> frequencies_{};
+  int stages_ = 0;
+  std::size_t count_ = 0;
+  std::optional<typename detail::FixedDeltaOf<Evaluator, T, P>::type> last_;  // Δ_S at the mean momenta
   int iterations_ = 0;
 };
 

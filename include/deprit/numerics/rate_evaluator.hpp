@@ -1,13 +1,13 @@
-// Hamilton's equations (2.10) — the engine's rate_ell … rate_N — evaluated in a floating
-// type T for an integrator's inner loop: a reference integration over 30 periods evaluates
-// them 5 million times. The terms are grouped by trigonometric argument (k₁ℓ + k₂μ + k₃ν,
-// cos or sin), so that each group's polynomial in the symbols is summed first and its
-// cosine or sine, built from the multiples of the three angles by the Chebyshev recurrence,
-// is formed once; symbols fixed for the whole integration (the physical parameters n, κ,
-// a₁, a₃) are multiplied into the coefficients at construction, which merges the monomials
-// that differ only in them; nothing is allocated per call. The values are those of
+// Hamilton's equations — the engine's rate_<coordinate> — evaluated in a floating type T for
+// an integrator's inner loop: a reference integration of the paper's attitude problem over
+// 30 periods evaluates them 5 million times. The terms are grouped by trigonometric argument
+// (k₁q₁ + … + k_A q_A, cos or sin), so that each group's polynomial in the symbols is summed
+// first and its cosine or sine, built from the multiples of the angles by the Chebyshev
+// recurrence, is formed once; symbols fixed for the whole integration (the physical
+// parameters) are multiplied into the coefficients at construction, which merges the
+// monomials that differ only in them; nothing is allocated per call. The values are those of
 // SeriesEvaluator up to the rounding of the folded coefficients and the order of the
-// additions.
+// additions. Symbols, Angles and Count (the number of series) are the problem's.
 #pragma once
 
 #include <algorithm>
@@ -27,17 +27,18 @@
 
 namespace deprit {
 
-template <class T>
+template <class T, std::size_t Symbols, std::size_t Angles, std::size_t Count = 2 * Angles>
 class RateEvaluator {
  public:
-  static constexpr std::size_t kSymbols = 11, kAngles = 3, kSeries = 6;
-  // The six series share one symbol set of 11 symbols and 3 angles (the attitude model's);
-  // fixed holds (symbol index, value) pairs, whose values operator() then ignores.
+  static constexpr std::size_t kSymbols = Symbols, kAngles = Angles, kSeries = Count;
+  // The series share one symbol set of kSymbols symbols and kAngles angles; fixed holds
+  // (symbol index, value) pairs, whose values operator() then ignores.
   explicit RateEvaluator(const std::array<const Series*, kSeries>& series,
                          const std::vector<std::pair<std::size_t, T>>& fixed = {}) {
     const auto& syms = *series[0]->symbols();
     if (syms.symbol_count() != kSymbols || syms.angle_count() != kAngles)
-      throw std::invalid_argument("RateEvaluator: expected 11 symbols and 3 angles");
+      throw std::invalid_argument("RateEvaluator: expected " + std::to_string(kSymbols) + " symbols and " +
+                                  std::to_string(kAngles) + " angles");
     lo_.fill(0);
     hi_.fill(0);
     kmax_.fill(1);
@@ -90,7 +91,7 @@ class RateEvaluator {
         throw std::invalid_argument("RateEvaluator: a multiplier reaches " + std::to_string(kMaxMultiple));
   }
 
-  // The six rates at the symbols (M, N, L, n, κ, a₁, a₃, cI, sI, cJ, sJ) and angles (ℓ, μ, ν).
+  // The rates at the symbols and angles, each in the order of the series' symbol set.
   std::array<T, kSeries> operator()(const std::array<T, kSymbols>& symbols, const std::array<T, kAngles>& angles) const {
     using std::cos;
     using std::sin;
@@ -124,7 +125,7 @@ class RateEvaluator {
         for (std::size_t f = 0; f < m.count; ++f) v *= pw[m.factors[f].first][static_cast<std::size_t>(m.factors[f].second)];
         poly += v;
       }
-      T cr(1), sr(0);  // cos and sin of k·(ℓ, μ, ν)
+      T cr(1), sr(0);  // cos and sin of k·q
       for (std::size_t j = 0; j < kAngles; ++j) {
         if (g.k[j] == 0) continue;
         const std::size_t a = static_cast<std::size_t>(std::abs(g.k[j]));

@@ -1,12 +1,17 @@
-// Evaluators of the attitude theory for AttitudePropagator: the transformation equations
-// T{1,2}_{direct,inverse}_{ell,mu,nu,L,M,N} and the frequencies n_mu, n_nu, n_ell, either
+// Evaluators of a theory for the generic Propagator (numerics/propagator.hpp): each
+// stage's transformation equations T<s>_{direct,inverse}_<coordinate> and the frequencies
+// n_<angle>, found under the names of a TheoryLayout (numerics/theory_layout.hpp), either
 // interpreted from the series (any order, e.g. from theory.json) or through a compiled
-// module emitted by `deprit generate` (fast: in double through its straight-line code).
+// module emitted by `deprit generate` (fast: in double through its straight-line code); and
+// a compiled module's equations of motion rate_<coordinate> as an integrator's right-hand
+// side. P is the number of canonical pairs; the angles handed in are in pair order, and are
+// rearranged into the series' own angle order where the two differ.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <concepts>
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -19,37 +24,74 @@
 #include "deprit/io/json.hpp"
 #include "deprit/kernel/evaluate.hpp"
 #include "deprit/numerics/propagator.hpp"
+#include "deprit/numerics/theory_layout.hpp"
 
 namespace deprit {
 
-// The interchange name of a transformation equation, e.g. "T1_direct_mu".
-inline std::string transformation_name(int stage, bool direct, std::size_t variable) {
-  static constexpr const char* variables[] = {"ell", "mu", "nu", "L", "M", "N"};
-  std::string name = "T";
-  name += std::to_string(stage);
-  name += direct ? "_direct_" : "_inverse_";
-  name += variables[variable];
-  return name;
+namespace detail {
+inline void require_pairs(const TheoryLayout& layout, std::size_t pairs) {
+  if (layout.pairs() != pairs || layout.momenta.size() != pairs)
+    throw std::invalid_argument("the theory's layout has " + std::to_string(layout.pairs()) + " canonical pairs, not " +
+                                std::to_string(pairs));
+  if (layout.stages < 1) throw std::invalid_argument("the theory's layout has no transformation stages");
 }
+inline std::size_t stage_index(int stage, bool direct, int stages) {
+  if (stage < 1 || stage > stages)
+    throw std::out_of_range("the theory has no transformation stage " + std::to_string(stage));
+  return static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1));
+}
+template <std::size_t P>
+std::array<std::size_t, P> pair_array(const std::vector<std::size_t>& v) {
+  std::array<std::size_t, P> a{};
+  for (std::size_t k = 0; k < P; ++k) a[k] = v[k];
+  return a;
+}
+// The angles in pair order → the series' angle order.
+template <class T, std::size_t P>
+std::array<T, P> series_angles(const std::array<T, P>& angles, const std::array<std::size_t, P>& pair_of) {
+  std::array<T, P> a;
+  for (std::size_t j = 0; j < P; ++j) a[j] = angles[pair_of[j]];
+  return a;
+}
+}  // namespace detail
 
 // Evaluates the series themselves (deprit::SeriesEvaluator): any order, no compilation.
-template <class T>
+template <class T, std::size_t P>
 class InterpretedTheory {
  public:
   // Throws std::invalid_argument if a transformation equation or frequency is missing
-  // (a theory generated with --no-transforms cannot propagate).
-  explicit InterpretedTheory(const SeriesDocument& theory)
-      : deltas_{evaluator(theory, 1, true), evaluator(theory, 1, false), evaluator(theory, 2, true),
-                evaluator(theory, 2, false)},
-        frequencies_(pick(theory, {"n_mu", "n_nu", "n_ell"})) {}
-
-  std::array<T, 6> delta(int stage, bool direct, const std::array<T, 11>& symbols, const std::array<T, 3>& angles) const {
-    const auto v = deltas_[static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1))](symbols, angles);
-    return {v[0], v[1], v[2], v[3], v[4], v[5]};
+  // (a theory generated with --no-transforms cannot propagate), or if the layout does not
+  // fit P or the document's angles.
+  InterpretedTheory(const SeriesDocument& theory, const TheoryLayout& layout) : stages_(layout.stages) {
+    detail::require_pairs(layout, P);
+    TheoryLayout own = layout;
+    if (theory.symbols) own.series_angles = theory.symbols->angles();
+    pair_of_ = detail::pair_array<P>(own.series_angle_pairs());
+    for (int stage = 1; stage <= stages_; ++stage)
+      for (bool direct : {true, false}) {
+        std::vector<std::string> names;
+        for (std::size_t i = 0; i < 2 * P; ++i) names.push_back(layout.transformation(stage, direct, i));
+        deltas_.push_back(pick(theory, names));
+      }
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < P; ++k) names.push_back(layout.frequency(k));
+    frequencies_.push_back(pick(theory, names));
   }
-  std::array<T, 3> frequencies(const std::array<T, 11>& symbols, const std::array<T, 3>& angles) const {
-    const auto v = frequencies_(symbols, angles);
-    return {v[0], v[1], v[2]};
+
+  int stages() const { return stages_; }
+  std::array<T, 2 * P> delta(int stage, bool direct, std::span<const T> symbols, const std::array<T, P>& angles) const {
+    const auto a = detail::series_angles(angles, pair_of_);
+    const auto v = deltas_[detail::stage_index(stage, direct, stages_)](symbols, std::span<const T>(a));
+    std::array<T, 2 * P> d;
+    for (std::size_t i = 0; i < 2 * P; ++i) d[i] = v[i];
+    return d;
+  }
+  std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const {
+    const auto a = detail::series_angles(angles, pair_of_);
+    const auto v = frequencies_.front()(symbols, std::span<const T>(a));
+    std::array<T, P> f;
+    for (std::size_t k = 0; k < P; ++k) f[k] = v[k];
+    return f;
   }
 
  private:
@@ -62,18 +104,15 @@ class InterpretedTheory {
     }
     return SeriesEvaluator<T>(series);
   }
-  static SeriesEvaluator<T> evaluator(const SeriesDocument& theory, int stage, bool direct) {
-    std::vector<std::string> names;
-    for (std::size_t v = 0; v < 6; ++v) names.push_back(transformation_name(stage, direct, v));
-    return pick(theory, names);
-  }
 
-  std::array<SeriesEvaluator<T>, 4> deltas_;  // stage 1 direct, stage 1 inverse, stage 2 direct, stage 2 inverse
-  SeriesEvaluator<T> frequencies_;
+  int stages_;
+  std::array<std::size_t, P> pair_of_{};      // series angle j is pair pair_of_[j]'s
+  std::vector<SeriesEvaluator<T>> deltas_;     // stage 1 direct, stage 1 inverse, stage 2 direct, …
+  std::vector<SeriesEvaluator<T>> frequencies_;  // one evaluator of the P frequencies
 };
 
 // How CompiledTheory evaluates: in double, by default through the emitted straight-line
-// code (one function per transformation, evaluating all six Δ at once); `tables` forces the
+// code (one function per transformation, evaluating all its Δ at once); `tables` forces the
 // table-driven Horner programs, the path of every other scalar type.
 enum class CompiledPath { straight_line, tables };
 
@@ -191,36 +230,63 @@ class CompiledSet {
 }  // namespace detail
 
 // Evaluates a compiled module; Module is the `Module` type of an emitted theory.hpp.
-template <class Module, class T, CompiledPath path = CompiledPath::straight_line>
+template <class Module, class T, std::size_t P, CompiledPath path = CompiledPath::straight_line>
 class CompiledTheory {
+  static_assert(Module::angles == P, "the module's angles are not the P angles of the canonical pairs");
+  template <std::size_t K>
+  using Set = detail::CompiledSet<Module, T, K, path>;
+
  public:
-  CompiledTheory() {
-    for (int stage : {1, 2})
+  // Throws std::invalid_argument if the module lacks one of the layout's series.
+  explicit CompiledTheory(const TheoryLayout& layout) : stages_(layout.stages) {
+    detail::require_pairs(layout, P);
+    pair_of_ = detail::pair_array<P>(layout.series_angle_pairs());
+    for (int stage = 1; stage <= stages_; ++stage)
       for (bool direct : {true, false}) {
-        std::array<std::size_t, 6> series;
-        for (std::size_t v = 0; v < 6; ++v)
-          series[v] = detail::series_index<Module>(transformation_name(stage, direct, v), "theory");
-        deltas_[static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1))] = Set<6>(series);
+        std::array<std::size_t, 2 * P> series;
+        for (std::size_t i = 0; i < 2 * P; ++i)
+          series[i] = detail::series_index<Module>(layout.transformation(stage, direct, i), "theory");
+        deltas_.push_back(Set<2 * P>(series));
       }
-    std::array<std::size_t, 3> f;
-    for (std::size_t k = 0; k < 3; ++k)
-      f[k] = detail::series_index<Module>(std::array{"n_mu", "n_nu", "n_ell"}[k], "theory");
-    frequencies_ = Set<3>(f);
+    std::array<std::size_t, P> f;
+    for (std::size_t k = 0; k < P; ++k) f[k] = detail::series_index<Module>(layout.frequency(k), "theory");
+    frequencies_ = Set<P>(f);
   }
 
-  std::array<T, 6> delta(int stage, bool direct, const std::array<T, 11>& symbols, const std::array<T, 3>& angles) const {
-    return deltas_[static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1))](symbols, angles);
+  int stages() const { return stages_; }
+  std::array<T, 2 * P> delta(int stage, bool direct, std::span<const T> symbols, const std::array<T, P>& angles) const {
+    return deltas_[detail::stage_index(stage, direct, stages_)](module_symbols(symbols),
+                                                                detail::series_angles(angles, pair_of_));
   }
-  std::array<T, 3> frequencies(const std::array<T, 11>& symbols, const std::array<T, 3>& angles) const {
-    return frequencies_(symbols, angles);
+  std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const {
+    return frequencies_(module_symbols(symbols), detail::series_angles(angles, pair_of_));
   }
-  // Δ of one transformation at fixed symbols as a function of the angles alone, with the
-  // coefficients of its arguments computed once; nothing without straight-line code. The
-  // propagator uses it for the second transformation along a trajectory, where the symbols
-  // — the mean momenta and the parameters — do not change.
-  using FixedDelta = typename detail::CompiledSet<Module, T, 6, path>::AtFixedSymbols;
-  std::optional<FixedDelta> fixed_delta(int stage, bool direct, const std::array<T, 11>& symbols) const {
-    return deltas_[static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1))].at_fixed_symbols(symbols);
+
+  // Δ of one transformation at fixed symbols as a function of the angles (in pair order)
+  // alone, with the coefficients of its arguments computed once.
+  class FixedDelta {
+   public:
+    std::array<T, 2 * P> operator()(const std::array<T, P>& angles) const {
+      return at_(detail::series_angles(angles, pair_of_));
+    }
+
+   private:
+    friend class CompiledTheory;
+    typename Set<2 * P>::AtFixedSymbols at_;
+    std::array<std::size_t, P> pair_of_{};
+  };
+  // Nothing without straight-line code. The propagator uses it for the last stage's direct
+  // transformation along a trajectory, where the symbols — the mean momenta and the
+  // parameters — do not change.
+  std::optional<FixedDelta> fixed_delta(int stage, bool direct, std::span<const T> symbols) const {
+    const auto& set = deltas_[detail::stage_index(stage, direct, stages_)];
+    if (!set.straight_line()) return std::nullopt;
+    auto at = set.at_fixed_symbols(module_symbols(symbols));
+    if (!at) return std::nullopt;
+    FixedDelta f;
+    f.at_ = std::move(*at);
+    f.pair_of_ = pair_of_;
+    return f;
   }
   // Whether every transformation and the frequencies go through straight-line code.
   bool straight_line() const {
@@ -229,33 +295,59 @@ class CompiledTheory {
   }
 
  private:
-  template <std::size_t K>
-  using Set = detail::CompiledSet<Module, T, K, path>;
-  std::array<Set<6>, 4> deltas_;  // stage 1 direct, stage 1 inverse, stage 2 direct, stage 2 inverse
-  Set<3> frequencies_;
+  static std::array<T, Module::symbols> module_symbols(std::span<const T> symbols) {
+    if (symbols.size() != Module::symbols)
+      throw std::invalid_argument("the compiled theory takes " + std::to_string(Module::symbols) + " symbols, not " +
+                                  std::to_string(symbols.size()));
+    std::array<T, Module::symbols> s;
+    std::copy(symbols.begin(), symbols.end(), s.begin());
+    return s;
+  }
+
+  int stages_;
+  std::array<std::size_t, P> pair_of_{};  // series angle j is pair pair_of_[j]'s
+  std::vector<Set<2 * P>> deltas_;        // stage 1 direct, stage 1 inverse, stage 2 direct, …
+  Set<P> frequencies_;
 };
 
-// The equations of motion rate_ell … rate_N of a compiled module as an integrator's
-// right-hand side, at fixed physical parameters (straight-line code when the module has it).
-template <class Module, CompiledPath path = CompiledPath::straight_line>
+// The equations of motion rate_<coordinate> of a compiled module as an integrator's
+// right-hand side x ↦ dx/dt on canonical states, the symbols from a Coordinates object
+// (numerics/propagator.hpp) — at fixed parameters — and straight-line code when the module
+// has it.
+template <class Module, std::size_t P, class Coordinates, CompiledPath path = CompiledPath::straight_line>
+  requires PropagationCoordinates<Coordinates, double, P>
 class CompiledRates {
+  static_assert(Module::angles == P, "the module's angles are not the P angles of the canonical pairs");
+
  public:
-  explicit CompiledRates(const AttitudeParameters<double>& p) : p_(p) {
-    std::array<std::size_t, 6> series;
-    for (std::size_t v = 0; v < 6; ++v)
-      series[v] = detail::series_index<Module>(
-          std::array{"rate_ell", "rate_mu", "rate_nu", "rate_L", "rate_M", "rate_N"}[v], "module");
-    rates_ = detail::CompiledSet<Module, double, 6, path>(series);
+  // std::invalid_argument if the module lacks a rate or the coordinates' symbols are not
+  // the module's.
+  CompiledRates(const TheoryLayout& layout, Coordinates coordinates) : coordinates_(std::move(coordinates)) {
+    if (layout.pairs() != P || layout.momenta.size() != P)
+      throw std::invalid_argument("the theory's layout has " + std::to_string(layout.pairs()) +
+                                  " canonical pairs, not " + std::to_string(P));
+    if (coordinates_.symbol_count() != Module::symbols)
+      throw std::invalid_argument("the coordinates give " + std::to_string(coordinates_.symbol_count()) +
+                                  " symbols, the module takes " + std::to_string(Module::symbols));
+    pair_of_ = detail::pair_array<P>(layout.series_angle_pairs());
+    std::array<std::size_t, 2 * P> series;
+    for (std::size_t i = 0; i < 2 * P; ++i) series[i] = detail::series_index<Module>(layout.rate(i), "module");
+    rates_ = detail::CompiledSet<Module, double, 2 * P, path>(series);
   }
-  std::array<double, 6> operator()(const std::array<double, 6>& x) const {
-    const AndoyerState<double> s{x[0], x[1], x[2], x[3], x[4], x[5]};
-    return rates_(andoyer_symbols(s, p_), {x[0], x[1], x[2]});
+  std::array<double, 2 * P> operator()(const CanonicalState<double, P>& x) const {
+    std::array<double, Module::symbols> s;
+    coordinates_.symbols(x, std::span<double>(s));
+    std::array<double, P> angles;
+    for (std::size_t k = 0; k < P; ++k) angles[k] = x[k];
+    return rates_(s, detail::series_angles(angles, pair_of_));
   }
   bool straight_line() const { return rates_.straight_line(); }
+  const Coordinates& coordinates() const { return coordinates_; }
 
  private:
-  AttitudeParameters<double> p_;
-  detail::CompiledSet<Module, double, 6, path> rates_;
+  Coordinates coordinates_;
+  std::array<std::size_t, P> pair_of_{};
+  detail::CompiledSet<Module, double, 2 * P, path> rates_;
 };
 
 }  // namespace deprit

@@ -1,4 +1,4 @@
-#include "deprit/numerics/comparison.hpp"
+#include "deprit/model/comparison.hpp"
 
 #include <boost/multiprecision/float128.hpp>
 #include <cmath>
@@ -10,12 +10,11 @@
 #include "deprit/io/json.hpp"
 #include "deprit/kernel/evaluate.hpp"
 #include "deprit/model/attitude.hpp"
+#include "deprit/model/attitude_integration.hpp"
+#include "deprit/model/attitude_propagation.hpp"
 #include "deprit/model/cases.hpp"
 #include "deprit/model/theory.hpp"
-#include "deprit/numerics/integrator.hpp"
-#include "deprit/numerics/propagator.hpp"
 #include "deprit/numerics/rate_evaluator.hpp"
-#include "deprit/numerics/theory_evaluator.hpp"
 
 namespace deprit {
 
@@ -82,7 +81,7 @@ class ExtendedRates {
             &equations[3].second, &equations[4].second, &equations[5].second};
   }
   AttitudeParameters<Ld> p_;
-  RateEvaluator<double> evaluator_;
+  RateEvaluator<double, kAttitudeSymbols, 3> evaluator_;
 };
 
 struct Model {
@@ -288,7 +287,7 @@ ComparisonResult compare_with_reference(const ComparisonOptions& o, const Refere
     throw std::invalid_argument("the reference integration is not of this case, GM, span and sampling");
   const attitude::Theory theory = attitude::build_theory(o.order, o.gauge, {}, true);
   const SeriesDocument doc{theory.symbols, attitude::named_series(theory)};
-  AttitudePropagator<double, InterpretedTheory<double>> analytical(InterpretedTheory<double>(doc), c.parameters,
+  AttitudePropagator<double, attitude::InterpretedTheory<double>> analytical(attitude::InterpretedTheory<double>(doc), c.parameters,
                                                                    c.osculating);
   ComparisonResult r{o, c.orbital_period, analytical.mean().as_array(),
                      {analytical.frequencies()[0], analytical.frequencies()[1], analytical.frequencies()[2]},

@@ -1,4 +1,4 @@
-#include "deprit/numerics/rigid_body.hpp"
+#include "deprit/model/rigid_body.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -25,8 +25,8 @@
 #include <limits>
 #include <vector>
 
-#include "deprit/numerics/integrator.hpp"
-#include "deprit/numerics/propagator.hpp"
+#include "deprit/model/attitude_integration.hpp"
+#include "deprit/model/attitude_state.hpp"
 
 namespace deprit::rigid_body {
 

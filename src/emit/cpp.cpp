@@ -234,8 +234,8 @@ class Emitter {
 
   // ---- The straight-line double code ----
 
-  // Series agreeing up to their last underscore form a group (T1_direct_ell … T1_direct_N
-  // → T1_direct, n_mu … n_ell → n), in the order of their first member.
+  // Series agreeing up to their last underscore form a group (T1_direct_theta …
+  // T1_direct_J → T1_direct, n_theta … n_phi → n), in the order of their first member.
   void make_groups() {
     std::map<std::string, std::size_t> by_name;
     for (std::size_t i = 0; i < series_.size(); ++i) {

@@ -19,8 +19,9 @@ constexpr long kMaxExponent = 10000;
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-// coef · Π x_i^e_i as written, before the circle reduction: sJ^2 stays one monomial here
-// although its canonical form is 1 − cJ², so that 1/sJ^2 divides by a monomial.
+// coef · Π x_i^e_i as written, before the circle reduction: s^2 of a circle pair (c, s)
+// stays one monomial here although its canonical form is 1 − c², so that 1/s^2 divides by a
+// monomial.
 struct Monomial {
   Rational coef;
   std::vector<int> exponents;

@@ -653,7 +653,7 @@ class DocumentReader {
   }
 
   // The normal form rewrites sin^e (e >= 2) of a circle pair as a polynomial in cos: e/2 + 1
-  // terms, multiplied over the pairs, so that a few bytes (sI^60 sJ^60) can stand for a
+  // terms, multiplied over the pairs, so that a few bytes (s1^60 s2^60) can stand for a
   // thousand terms. A document may expand to at most kExpansion terms per term it writes
   // (plus kExpansionSlack for small hand-written ones), counted before any is built: memory
   // stays in proportion to the file (a canonical document, as the writer writes it, does

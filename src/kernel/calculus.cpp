@@ -181,10 +181,10 @@ Series partial_momentum(const Series& f, std::size_t momentum, const PhaseSpace&
   // ∂f/∂p = (explicit ∂f/∂p) + Σ_s ∂f/∂s · ∂s/∂p over the state functions s.
   const std::size_t n = f.symbols()->symbol_count();
   // The explicit part and the chain terms in one pass. A state derivative is free of the
-  // angles (declare_state_function), a sum of monomials — those of (3.3) are one or two: in
-  // the circle basis ∂sI/∂M = cI²/(M sI) = (1/sI − sI)/M. Each term of f gives one term per
-  // monomial of each state derivative, its key moved by a fixed shift of the packed digits
-  // (the trigonometric word is unchanged, hence canonical).
+  // angles (declare_state_function), a sum of monomials — usually one or two: for a circle
+  // pair c = x/p, s = √(1 − c²), in the circle basis ∂s/∂p = c²/(p s) = (1/s − s)/p. Each
+  // term of f gives one term per monomial of each state derivative, its key moved by a fixed
+  // shift of the packed digits (the trigonometric word is unchanged, hence canonical).
   struct Chain {
     std::size_t symbol;                              // differentiated: the momentum or a state function
     Rational coef;                                   // of the monomial (1 for the momentum)

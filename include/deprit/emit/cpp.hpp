@@ -14,7 +14,7 @@
 //      per type;
 //    - `template <class T> T NAME(const Workspace<T>&)` and `evaluate_series(name, w)`;
 //  * double, straight-line code: series whose names agree up to their last '_' form a
-//    group (T1_direct_ell … T1_direct_N → T1_direct), evaluated by one function
+//    group (T1_direct_theta … T1_direct_J → T1_direct), evaluated by one function
 //    `fast::GROUP(symbols, angles, out)` (or `evaluate_group(g, …)`) in two steps, also
 //    callable apart: `GROUP_coefficients(symbols, c)`, the coefficient of every
 //    trigonometric argument — the same Horner schemes, the coefficients as double literals

@@ -2,7 +2,8 @@
 //
 // At each order m Deprit's method leaves the equation  L₀ W_m = K_m − H̃_m  (the paper's
 // "homological equation", Section 3), where H̃_m is known. When L₀ = ω ∂/∂θ with ω a
-// monomial free of the angles — (3.4) for μ with ω = −a₁M, (3.6) for ℓ with ω = n — it is
+// monomial free of the angles — ω = 1 for the Duffing oscillator's θ, the paper's (3.4) and
+// (3.6) for its two stages — it is
 // solved by quadrature: the new term is the average  K_m = ⟨H̃_m⟩_θ  and
 //     W_m = (1/ω) ∫ (K_m − H̃_m) dθ  +  φ_m,
 // where φ_m, free of θ, is in the kernel of L₀: the generator gauge.

@@ -1,5 +1,5 @@
 // Expressions in ordinary infix notation, read into exact canonical Poisson series, e.g.
-//   -n*M*cI      3/4*kappa*(1 - 3*cJ^2)*sJ^2*cos(2*ell - 2*mu)      J + beta*J^2*sin(theta)^4
+//   -omega*J      3/4*beta*(1 - 3*cE^2)*sE^2*cos(2*theta - 2*phi)      J + beta*J^2*sin(theta)^4
 //
 // Grammar (whitespace, tabs and newlines are free between tokens):
 //   expression := sign? term (('+' | '-') term)*

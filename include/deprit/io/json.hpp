@@ -117,7 +117,7 @@ std::string write_series_json(const SeriesDocument& doc);
 SeriesDocument read_series_json(std::string_view text, std::string_view source = "<input>");
 
 // A JSON object whose members are objects of numbers, such as the input of deprit
-// propagate {"state": {"ell": 0.1, …}, "params": {"a1": …}}: group → (name → value), in the
+// propagate {"state": {"theta": 0.1, …}, "params": {"beta": …}}: group → (name → value), in the
 // file's order. ParseError (line:column) on bad syntax, a member that is not an object of
 // finite numbers, or a duplicate key.
 using NumberTable = std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>>;

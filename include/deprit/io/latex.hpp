@@ -18,8 +18,8 @@
 namespace deprit {
 
 struct LatexNotation {
-  std::map<std::string, std::string> names;          // symbols and angles → LaTeX, e.g. "M" → "M'"
-  std::map<std::string, std::string> circle_angles;  // cos symbol of a circle pair → its angle, "cI" → "I''"
+  std::map<std::string, std::string> names;          // symbols and angles → LaTeX, e.g. "J" → "J'"
+  std::map<std::string, std::string> circle_angles;  // cos symbol of a circle pair → its angle, "cE" → "E''"
   std::vector<std::string> factor_order;  // non-circle symbols in printed order; the rest follow in set order
   double line_width = 80;  // in the width of a digit, roughly; the first line also holds the left side
 };

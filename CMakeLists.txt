@@ -68,6 +68,11 @@ add_library(deprit
   src/numerics/theory_layout.cpp
 )
 add_library(deprit::deprit ALIAS deprit)
+# The built-in attitude model is models/attitude.toml: its bytes are compiled into the library.
+include(EmbedText)
+deprit_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/models/attitude.toml ${CMAKE_CURRENT_BINARY_DIR}/generated/attitude_model.cpp
+  deprit::attitude model_text deprit/model/attitude.hpp)
+target_sources(deprit PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/attitude_model.cpp)
 target_include_directories(deprit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

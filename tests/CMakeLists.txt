@@ -65,6 +65,11 @@ foreach(t test_latex test_theory_document)
   target_compile_definitions(${t} PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")
 endforeach()
 target_compile_definitions(test_models PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_compile_definitions(test_attitude PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# The embedded model's generator (cmake/EmbedText.cmake): the exact bytes, and a refused
+# configure for a text that holds its delimiter or a carriage return.
+add_test(NAME embed_text COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/embed-text -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake)
 
 add_executable(test_propagator test_propagator.cpp)
 target_compile_definitions(test_propagator PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")

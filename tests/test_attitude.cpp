@@ -1,14 +1,18 @@
 // The attitude model: the Hamiltonian (2.9) built from (3.1), checked against direct
-// double-precision transcriptions of the paper, and Hamilton's equations (2.10)-(2.11).
+// double-precision transcriptions of the paper, and Hamilton's equations (2.10)-(2.11). The
+// model is models/attitude.toml compiled into the library: the embedded bytes are the file's.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <random>
 #include <vector>
 
 #include "deprit/kernel/calculus.hpp"
 #include "deprit/kernel/evaluate.hpp"
+#include "deprit/io/model_file.hpp"
 #include "deprit/model/attitude.hpp"
 #include "paper_equations.hpp"
 #include "random_series.hpp"
@@ -161,6 +165,54 @@ TEST_F(AttitudeTest, AveragesOfTheGravityGradientTerm) {
   const Series K2 = num(2) * num(1, 4) * kappa * (num(1) - num(3) * cJ2) * (num(1) - num(3) * cI2);
   EXPECT_EQ(average_over(K02, ell), K2);
   EXPECT_EQ(average_over(average_over(h[2], ell), mu), K2);
+}
+
+
+// --- The model is the file -------------------------------------------------------------------
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+TEST(AttitudeModel, TheEmbeddedTextIsModelsAttitudeToml) {
+  const std::string file = file_bytes(DEPRIT_MODELS_DIR "/attitude.toml");
+  ASSERT_FALSE(file.empty());
+  EXPECT_EQ(std::string(attitude::model_text()), file);
+}
+
+TEST(AttitudeModel, TheProblemIsReadOnceFromTheEmbeddedText) {
+  const Problem& p = attitude::problem();
+  EXPECT_EQ(&p, &attitude::problem());
+  EXPECT_EQ(p.text, std::string(attitude::model_text()));
+  EXPECT_EQ(p.name, "attitude");
+  EXPECT_EQ(attitude::symbol_set(), p.symbols);  // one shared set
+  // The round trip through the file on disk gives the same problem.
+  const Problem q = read_model_file(DEPRIT_MODELS_DIR "/attitude.toml");
+  EXPECT_EQ(*q.symbols, *p.symbols);
+  EXPECT_EQ(q.pairs, p.pairs);
+  EXPECT_EQ(q.gauges, p.gauges);
+  EXPECT_EQ(q.text, p.text);
+  ASSERT_EQ(q.hamiltonian.size(), p.hamiltonian.size());
+  for (std::size_t m = 0; m < p.hamiltonian.size(); ++m) EXPECT_EQ(q.hamiltonian[m], p.hamiltonian[m]) << m;
+}
+
+TEST(AttitudeModel, FunctionsOfAnEqualSymbolSetAndRefusalOfAnother) {
+  // A set of one's own, equal to the model's, gets the model's series on it.
+  const SymbolSetPtr own = SymbolSet::make({"M", "N", "L", "n", "kappa", "a1", "a3", "cI", "sI", "cJ", "sJ"},
+                                           {"ell", "mu", "nu"}, {{"cI", "sI"}, {"cJ", "sJ"}});
+  ASSERT_NE(own, attitude::symbol_set());
+  const auto h = attitude::ordered_hamiltonian(own);
+  EXPECT_EQ(h[1].symbols(), own);
+  EXPECT_EQ(h[2], attitude::ordered_hamiltonian(attitude::symbol_set())[2]);
+  const PhaseSpace space = attitude::phase_space(own);
+  EXPECT_EQ(space.symbols(), own);
+  EXPECT_EQ(partial_momentum(Series::symbol(own, "cJ"), own->symbol_index("N"), space), Series::symbol(own, "M", -1));
+  const SymbolSetPtr other = SymbolSet::make({"M", "N", "L"}, {"ell", "mu", "nu"});
+  EXPECT_THROW(attitude::phase_space(other), std::invalid_argument);
+  EXPECT_THROW(attitude::ordered_hamiltonian(other), std::invalid_argument);
 }
 
 }  // namespace

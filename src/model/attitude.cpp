@@ -1,48 +1,55 @@
 #include "deprit/model/attitude.hpp"
 
+#include <stdexcept>
+
+#include "deprit/io/model_file.hpp"
+
 namespace deprit::attitude {
 
-SymbolSetPtr symbol_set() {
-  return SymbolSet::make({"M", "N", "L", "n", "kappa", "a1", "a3", "cI", "sI", "cJ", "sJ"}, {"ell", "mu", "nu"},
-                         {{"cI", "sI"}, {"cJ", "sJ"}});
+namespace {
+
+// f on `symbols`, a set equal to f's (the series of problem() are on its own set; a caller
+// that made an equal set of its own gets them on that one).
+Series on(const SymbolSetPtr& symbols, const Series& f) {
+  if (symbols == f.symbols()) return f;
+  return Series::from_canonical(symbols, f.terms());
 }
 
+void require_attitude_symbols(const SymbolSetPtr& symbols, const char* what) {
+  if (!symbols || !(*symbols == *problem().symbols))
+    throw std::invalid_argument(std::string("attitude::") + what + ": the symbol set is not the attitude model's");
+}
+
+}  // namespace
+
+const Problem& problem() {
+  static const Problem p = [] {
+    Problem read = read_model(model_text(), "models/attitude.toml");
+    if (read.hamiltonian.size() != 3)
+      throw std::logic_error("models/attitude.toml: the paper's Hamiltonian (3.1) has three terms H_0, H_1, H_2");
+    return read;
+  }();
+  return p;
+}
+
+SymbolSetPtr symbol_set() { return problem().symbols; }
+
 PhaseSpace phase_space(const SymbolSetPtr& s) {
-  PhaseSpace space(s, {{"ell", "L"}, {"mu", "M"}, {"nu", "N"}});
-  const Series M = Series::symbol(s, "M"), iM = Series::symbol(s, "M", -1);
-  // (3.3), for Q = J with N and for Q = I with L:
-  //   ∂cosQ/∂M = -cosQ/M,  ∂sinQ/∂M = cos²Q/(M sinQ),  ∂cosQ/∂N = 1/M,  ∂sinQ/∂N = -cosQ/(M sinQ).
-  for (auto [c, sn, p] : {std::array<const char*, 3>{"cJ", "sJ", "N"}, std::array<const char*, 3>{"cI", "sI", "L"}}) {
-    const Series cq = Series::symbol(s, c), isq = Series::symbol(s, sn, -1);
-    space.declare_state_function(c, {{"M", -(cq * iM)}, {p, iM}});
-    space.declare_state_function(sn, {{"M", cq * cq * iM * isq}, {p, -(cq * iM * isq)}});
+  require_attitude_symbols(s, "phase_space");
+  if (s == problem().symbols) return problem().phase_space();
+  PhaseSpace space(s, problem().pairs);
+  for (const auto& rule : problem().state_function_rules) {
+    std::vector<std::pair<std::string, Series>> derivatives;
+    for (const auto& [p, d] : rule.derivatives) derivatives.emplace_back(p, on(s, d));
+    space.declare_state_function(rule.symbol, derivatives);
   }
   return space;
 }
 
 std::array<Series, 3> ordered_hamiltonian(const SymbolSetPtr& s) {
-  auto sym = [&](const char* name) { return Series::symbol(s, name); };
-  auto num = [&](std::int64_t p, std::int64_t q = 1) { return Series::constant(s, Rational(p, q)); };
-  auto cosine = [&](int ell, int mu) {
-    const int m[] = {ell, mu, 0};
-    return Series::cosine(s, m);
-  };
-  const Series M = sym("M"), n = sym("n"), kappa = sym("kappa"), a1 = sym("a1"), a3 = sym("a3");
-  const Series cI = sym("cI"), sI = sym("sI"), cJ = sym("cJ"), sJ = sym("sJ");
-  const Series N = M * cJ, L = M * cI;  // eliminated momenta
-  const Series one = num(1);
-
-  Series H0 = num(1, 2) * a1 * M * M - num(1, 2) * (a1 - a3) * N * N;
-  Series H1 = -(n * L);
-  const Series sin2J = num(2) * sJ * cJ;
-  Series brace = (num(2) - num(6) * cJ * cJ) * (one - num(3) * cI * cI - num(3) * sI * sI * cosine(2, 0)) -
-                 num(6) * sI * sin2J *
-                     (num(2) * cI * cosine(0, 1) - (one + cI) * cosine(2, 1) + (one - cI) * cosine(2, -1)) +
-                 num(3) * sJ * sJ *
-                     (num(2) * sI * sI * cosine(0, 2) + (one + cI) * (one + cI) * cosine(2, 2) +
-                      (one - cI) * (one - cI) * cosine(2, -2));
-  Series H2 = num(2) * num(1, 8) * kappa * brace;  // 2! κ/8 {...}
-  return {H0, H1, H2};
+  require_attitude_symbols(s, "ordered_hamiltonian");
+  const auto& H = problem().hamiltonian;
+  return {on(s, H[0]), on(s, H[1]), on(s, H[2])};
 }
 
 Series hamiltonian(const SymbolSetPtr& s) {
@@ -50,16 +57,7 @@ Series hamiltonian(const SymbolSetPtr& s) {
   return h[0] + h[1] + h[2] * Rational(1, 2);
 }
 
-LatexNotation latex_notation(int stage) {
-  const std::string p1 = stage >= 1 ? "'" : "", p2 = stage == 2 ? "''" : p1;
-  LatexNotation n;
-  n.names = {{"M", "M" + p1},     {"N", "N"},         {"L", "L" + p2},   {"n", "n"},
-             {"kappa", "\\kappa"}, {"a1", "a_1"},      {"a3", "a_3"},     {"ell", "\\ell" + p2},
-             {"mu", "\\mu" + p2},  {"nu", "\\nu" + p2}};
-  n.circle_angles = {{"cI", "I" + p2}, {"cJ", "J" + p1}};
-  n.factor_order = {"kappa", "a1", "a3", "n", "M", "N", "L"};
-  return n;
-}
+LatexNotation latex_notation(int stage) { return problem().latex_notation(stage); }
 
 std::vector<std::pair<std::string, Series>> equations_of_motion(const SymbolSetPtr& s) {
   const PhaseSpace space = phase_space(s);

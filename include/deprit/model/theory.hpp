@@ -41,7 +41,9 @@ using TheoryProgress = std::function<void(int stage, int order, std::size_t term
 // range; the cost grows steeply with the order, see docs/performance.md).
 inline constexpr int kMaxOrder = 30;
 
-// Throws std::invalid_argument for an order outside [1, kMaxOrder].
+// The generic build_theory (model/problem.hpp) of attitude::problem(), the model file,
+// under the gauge of that name, in the paper's terms. Throws std::invalid_argument for an
+// order outside [1, kMaxOrder].
 Theory build_theory(int order, Gauge gauge = Gauge::zero_mean, const TheoryProgress& progress = {},
                     bool transformations = false);
 

@@ -63,6 +63,8 @@ add_library(deprit
   src/model/problem.cpp
   src/model/cases.cpp
   src/model/theory_document.cpp
+  src/model/problem_document.cpp
+  src/model/documents.cpp
   src/model/comparison.cpp
   src/model/rigid_body.cpp
   src/numerics/theory_layout.cpp

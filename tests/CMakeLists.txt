@@ -8,6 +8,7 @@ set(DEPRIT_TESTS
   test_directory_lock test_attitude test_homological test_gauge test_triangle test_averaging test_transformation test_theory
   test_expression test_formula test_problem test_model_file test_models)
 list(APPEND DEPRIT_TESTS test_rigid_body test_cases)
+list(APPEND DEPRIT_TESTS test_problem_document test_documents)
 foreach(t IN LISTS DEPRIT_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     add_executable(${t} ${t}.cpp)
@@ -65,7 +66,10 @@ foreach(t test_latex test_theory_document)
   target_compile_definitions(${t} PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")
 endforeach()
 target_compile_definitions(test_models PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-target_compile_definitions(test_attitude PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+foreach(t test_attitude test_problem_document test_documents)
+  target_compile_definitions(${t} PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+endforeach()
+target_compile_definitions(test_documents PRIVATE DEPRIT_THEORY_JSON="${PROJECT_SOURCE_DIR}/series/order-4/theory.json")
 # The embedded model's generator (cmake/EmbedText.cmake): the exact bytes, and a refused
 # configure for a text that holds its delimiter or a carriage return.
 add_test(NAME embed_text COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}

@@ -7,13 +7,13 @@
 #include <string>
 
 #include "deprit/io/json.hpp"
+#include "deprit/model/problem_document.hpp"
 
 namespace deprit::attitude {
 
-struct DocumentOptions {
-  std::string title;        // default: "deprit: the double-averaged attitude theory of order N"
-  bool brief = false;       // (3.1), (3.5), (3.7), (3.9) only
-};
+// The generic document's options: here the default title is "deprit: the double-averaged
+// attitude theory of order N", and brief keeps (3.1), (3.5), (3.7), (3.9) only.
+using DocumentOptions = deprit::DocumentOptions;
 
 // Which variables a series of the theory is a function of (0 osculating, 1 primed, 2
 // double-primed, see latex_notation), from its name; -1 for a name the theory does not use.

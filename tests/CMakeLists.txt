@@ -80,6 +80,12 @@ target_compile_definitions(test_propagator PRIVATE DEPRIT_THEORY_JSON="${PROJECT
 target_link_libraries(test_propagator PRIVATE deprit deprit_theory4_checked GTest::gtest_main deprit_warnings)
 gtest_discover_tests(test_propagator DISCOVERY_TIMEOUT 60)
 
+# The generic propagator on a problem of one pair (models/duffing.toml), against RK4.
+add_executable(test_generic_propagator test_generic_propagator.cpp)
+target_compile_definitions(test_generic_propagator PRIVATE DEPRIT_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_link_libraries(test_generic_propagator PRIVATE deprit GTest::gtest_main deprit_warnings)
+gtest_discover_tests(test_generic_propagator DISCOVERY_TIMEOUT 60)
+
 # The command line: bad input gets exit status 2 and one line naming the problem.
 function(deprit_cli_error name expect)
   add_test(NAME cli_error_${name}

@@ -50,8 +50,8 @@ struct StagePlan {
 // The zero-mean choice, always available: φ_m = 0 in every stage.
 inline constexpr const char* kZeroMeanGauge = "zero-mean";
 
-// How the LaTeX document names the problem's symbols (for the later LaTeX work; the
-// attitude model's is attitude::latex_notation). A symbol or angle not in `names` gets
+// How the LaTeX document names the problem's symbols (model/problem_document.hpp; the
+// attitude model's [latex] table gives attitude::latex_notation). A symbol or angle not in `names` gets
 // default_latex_name(); a circle pair (c, s) not in `circle_angles` the name of its angle
 // from c's name (cI → I). Momenta, angles and circle angles get one prime per stage of
 // transformed variables, at most max_primes[name] (M and J change only in the attitude

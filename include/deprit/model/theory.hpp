@@ -38,8 +38,8 @@ inline constexpr std::array<const char*, 6> kVariables = {"ell", "mu", "nu", "L"
 using TheoryProgress = std::function<void(int stage, int order, std::size_t terms, double seconds)>;
 
 // The highest order deprit accepts (exponents and multipliers must stay in the packed
-// range; the cost grows steeply with the order, see docs/performance.md).
-inline constexpr int kMaxOrder = 30;
+// range; the cost grows steeply with the order, see docs/performance.md): the generic one.
+inline constexpr int kMaxOrder = kMaxProblemOrder;
 
 // The generic build_theory (model/problem.hpp) of attitude::problem(), the model file,
 // under the gauge of that name, in the paper's terms. Throws std::invalid_argument for an

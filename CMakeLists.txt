@@ -84,7 +84,8 @@ target_link_libraries(deprit PUBLIC GMP::gmpxx Boost::headers quadmath PRIVATE $
 target_link_libraries(deprit PUBLIC Eigen3::Eigen)
 target_include_directories(deprit SYSTEM PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIR})
 
-add_executable(deprit_cli src/cli/main.cpp src/cli/arguments.cpp src/cli/compare.cpp)
+add_executable(deprit_cli src/cli/main.cpp src/cli/arguments.cpp src/cli/model_commands.cpp
+  src/model/cli/paper_commands.cpp src/model/cli/compare.cpp)
 set_target_properties(deprit_cli PROPERTIES OUTPUT_NAME deprit)
 target_link_libraries(deprit_cli PRIVATE deprit CLI11::CLI11 deprit_warnings)
 

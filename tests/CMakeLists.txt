@@ -18,7 +18,19 @@ foreach(t IN LISTS DEPRIT_TESTS)
   endif()
 endforeach()
 
-# The checked-in theories must be exactly what the program computes.
+# Nothing above the engine but the attitude model itself names the attitude model's symbols.
+add_test(NAME generic_names COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/generic_names.sh ${PROJECT_SOURCE_DIR})
+
+# The command line's model path, run as a user runs it.
+add_executable(test_model_commands test_model_commands.cpp)
+target_link_libraries(test_model_commands PRIVATE GTest::gtest_main deprit_warnings)
+target_compile_definitions(test_model_commands PRIVATE DEPRIT_CLI="$<TARGET_FILE:deprit_cli>"
+                                                       DEPRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_model_commands deprit_cli)
+gtest_discover_tests(test_model_commands DISCOVERY_TIMEOUT 60)
+
+# The checked-in theories must be exactly what the program computes, and the same bytes
+# from the model file models/attitude.toml.
 foreach(order 4 8)
   set(cpp_check)
   if(order EQUAL 4)
@@ -29,6 +41,7 @@ foreach(order 4 8)
     COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli> -DORDER=${order}
       -DEXPECTED=${PROJECT_SOURCE_DIR}/series/order-${order}/theory.json
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/generate-order-${order} ${cpp_check}
+      -DMODEL=${PROJECT_SOURCE_DIR}/models/attitude.toml
       -P ${CMAKE_CURRENT_SOURCE_DIR}/generate_reproducible.cmake)
 endforeach()
 

@@ -1,6 +1,7 @@
 # Regenerates a theory with the just-built deprit and compares it byte for byte with the
 # checked-in copy: -DDEPRIT=... -DORDER=... -DEXPECTED=theory.json -DWORK=dir
-# [-DEXPECTED_CPP=dir of the checked-in C++ module].
+# [-DEXPECTED_CPP=dir of the checked-in C++ module] [-DMODEL=models/attitude.toml: the same
+# theory and module, byte for byte, from the model file].
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND "${DEPRIT}" --quiet generate --order ${ORDER} --out "${WORK}" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
@@ -9,6 +10,21 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}/theory.json" "${EXPECTED}" RESULT_VARIABLE diff)
 if(NOT diff EQUAL 0)
   message(FATAL_ERROR "${WORK}/theory.json differs from ${EXPECTED}: regenerate it with deprit generate")
+endif()
+if(DEFINED MODEL)
+  execute_process(COMMAND "${DEPRIT}" --quiet generate --model "${MODEL}" --order ${ORDER} --out "${WORK}-model"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "deprit generate --model ${MODEL} --order ${ORDER} failed (${rc})")
+  endif()
+  file(GLOB emitted RELATIVE "${WORK}" "${WORK}/theory.json" "${WORK}/cpp/*")
+  foreach(f IN LISTS emitted)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK}-model/${f}" "${WORK}/${f}" RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      message(FATAL_ERROR "generate --model ${MODEL} writes another ${f} than the built-in generate")
+    endif()
+  endforeach()
+  file(REMOVE_RECURSE "${WORK}-model")
 endif()
 if(DEFINED EXPECTED_CPP)
   file(GLOB fresh RELATIVE "${WORK}/cpp" "${WORK}/cpp/*")

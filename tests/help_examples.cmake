@@ -1,8 +1,9 @@
 # Runs every example that `deprit SUBCOMMAND --help` prints, as a user pasting it would, in
-# a scratch directory that sees the repository's series/: -DDEPRIT=… -DSOURCE=… -DWORK=…
+# a scratch directory that sees the repository's series/ and models/: -DDEPRIT=… -DSOURCE=… -DWORK=…
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 file(CREATE_LINK "${SOURCE}/series" "${WORK}/series" SYMBOLIC)
+file(CREATE_LINK "${SOURCE}/models" "${WORK}/models" SYMBOLIC)
 get_filename_component(prog_dir "${DEPRIT}" DIRECTORY)
 set(count 0)
 foreach(sub hamiltonian generate mean show latex propagate compare)

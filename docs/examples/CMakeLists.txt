@@ -16,3 +16,11 @@ deprit_add_theory(theory "${DEPRIT_THEORY_DIR}")
 
 add_executable(propagate_test1 propagate_test1.cpp)
 target_link_libraries(propagate_test1 PRIVATE deprit::deprit theory)
+
+# -DDEPRIT_MODEL_THEORY_DIR=DIR/cpp, a module emitted from a model file
+# (deprit generate --model FILE --out DIR), also builds propagate_model, which propagates it.
+if(DEFINED DEPRIT_MODEL_THEORY_DIR)
+  deprit_add_theory(model_theory "${DEPRIT_MODEL_THEORY_DIR}")
+  add_executable(propagate_model propagate_model.cpp)
+  target_link_libraries(propagate_model PRIVATE deprit::deprit model_theory)
+endif()

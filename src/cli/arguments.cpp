@@ -2,10 +2,13 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "deprit/io/input_file.hpp"
+#include "deprit/io/output_file.hpp"
 
 namespace deprit::cli {
 
@@ -84,6 +87,53 @@ std::vector<std::pair<std::string, double>> named_numbers(const std::string& tex
   }
   if (v.empty()) throw std::invalid_argument(std::string(option) + " needs NAME=VALUE,...");
   return v;
+}
+
+CLI::Validator positive_finite() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto x = finite_number(text);
+        return x && *x > 0 ? std::string() : std::string("must be a positive finite number");
+      },
+      "POSITIVE");
+}
+
+CLI::Validator finite_real() {
+  return CLI::Validator(
+      [](std::string& text) { return finite_number(text) ? std::string() : std::string("must be a finite number"); },
+      "REAL");
+}
+
+CLI::Validator integer_from(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        long long v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        const bool ok = ec == std::errc() && end == text.data() + text.size() && v >= lo && v <= hi;
+        return ok ? std::string() : "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+      },
+      "INT in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+bool on_path(const std::string& program) {
+  return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+void write_rows(const std::string& header, const std::vector<double>& times, const std::function<std::string(double)>& row,
+                std::optional<AtomicFile>& file) {
+  const std::string first = row(times.front());
+  if (!file) {
+    std::cout << header << first;
+    for (std::size_t k = 1; k < times.size(); ++k) {
+      std::cout << row(times[k]);
+      if (!std::cout) check_standard_output();  // stop at a full disk rather than compute on
+    }
+    return;
+  }
+  file->write(header);
+  file->write(first);
+  for (std::size_t k = 1; k < times.size(); ++k) file->write(row(times[k]));
+  file->commit();
 }
 
 }  // namespace deprit::cli

@@ -1,12 +1,17 @@
 // What the subcommands share in reading their arguments and writing numbers.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cstddef>
+#include <functional>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "deprit/io/output_file.hpp"
 
 namespace deprit::cli {
 
@@ -29,5 +34,31 @@ std::vector<double> numbers_of(const std::string& text, std::size_t count, const
 // NAME=VALUE,NAME=VALUE,…: the pairs in their order, each value finite, no name twice;
 // std::invalid_argument naming `option` otherwise.
 std::vector<std::pair<std::string, double>> named_numbers(const std::string& text, const char* option);
+
+// `deprit propagate`'s options for every problem.
+struct PropagateRequest {
+  int order = 4;
+  std::string state, params, times_file, out, terms = "full", method = "newton";
+  int steps = 100;
+};
+
+// Whether a program (gnuplot, pdflatex) is installed: the outputs that need it are skipped
+// with a message otherwise.
+bool on_path(const std::string& program);
+
+// CLI11's PositiveNumber lets NaN and infinity through, and its Range echoes the argument in
+// full: these check the whole text and name the range in words.
+CLI::Validator positive_finite();
+CLI::Validator finite_real();
+CLI::Validator integer_from(long long lo, long long hi);
+
+// The "Examples:" footer of a subcommand's --help, naming the program as it was invoked.
+using Examples = std::function<std::string(std::initializer_list<const char*>)>;
+
+// The CSV of a propagation: the header, then row(t) for every time, to `file` (committed
+// whole at the end) or, without one, to standard output. The first row is computed before
+// the first byte is written, so that a theory that fails at the epoch writes nothing.
+void write_rows(const std::string& header, const std::vector<double>& times, const std::function<std::string(double)>& row,
+                std::optional<AtomicFile>& file);
 
 }  // namespace deprit::cli

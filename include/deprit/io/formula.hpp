@@ -1,5 +1,5 @@
 // Numeric formulas: the value of a state function at a state, as a model file writes it,
-// e.g. "L/M" or "sqrt(1 - cI^2)". A Poisson series cannot hold a square root, and the
+// e.g. "G/H" or "sqrt(1 - c^2)". A Poisson series cannot hold a square root, and the
 // state functions of a model are given to the engine by their derivatives only (rule (3.3)
 // of the paper); propagation also needs their values, which these formulas give.
 //

@@ -309,10 +309,6 @@ void order_sweep(const CompareCommand& c, bool quiet) {
 }
 }  // namespace
 
-bool on_path(const std::string& program) {
-  return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
-}
-
 void run_compare(const CompareCommand& command, bool quiet) {
   CompareCommand c = command;
   c.options.reference = parse_reference(c.reference);

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "../../cli/arguments.hpp"
 #include "deprit/model/comparison.hpp"
 
 namespace deprit::cli {
@@ -15,9 +16,5 @@ struct CompareCommand {
 };
 
 void run_compare(const CompareCommand& command, bool quiet);
-
-// Whether a program (gnuplot, pdflatex) is installed: the outputs that need it are skipped
-// with a message otherwise.
-bool on_path(const std::string& program);
 
 }  // namespace deprit::cli

@@ -50,6 +50,9 @@ class AttitudeCoordinates {
   }
   void symbols(const State& x, std::span<T> out) const {
     check(x);
+    symbols_in_domain(x, out);
+  }
+  void symbols_in_domain(const State& x, std::span<T> out) const {
     andoyer_symbols(AndoyerState<T>::from_array(x), p_, out);
   }
 
@@ -86,7 +89,10 @@ class AttitudeCoordinates {
 namespace attitude {
 
 // The attitude theory's layout: pairs (ell, L), (mu, M), (nu, N); two stages, μ then ℓ.
-inline TheoryLayout theory_layout() { return {{"ell", "mu", "nu"}, {"L", "M", "N"}, 2, {"ell", "mu", "nu"}}; }
+inline const TheoryLayout& theory_layout() {
+  static const TheoryLayout layout{{"ell", "mu", "nu"}, {"L", "M", "N"}, 2, {"ell", "mu", "nu"}};
+  return layout;
+}
 
 // The generic evaluators on the attitude layout.
 template <class T>

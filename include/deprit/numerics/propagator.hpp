@@ -13,7 +13,10 @@
 //   throwing std::domain_error with a clear message for a state outside the theory's domain.
 //   Optionally (detected)
 //     void check(const CanonicalState<T, P>& x) const;   // the domain check alone
-//   which the propagator calls where it needs no symbols, and a Newton chart
+//   which the propagator calls where it needs no symbols,
+//     void symbols_in_domain(const CanonicalState<T, P>& x, std::span<T> out) const;
+//   the same values without the check, for a state known to be inside (CompiledRates: an
+//   integrator checks the domain before it asks for the rates), and a Newton chart
 //     std::array<T, 2P> to_chart(const CanonicalState<T, P>&) const;
 //     CanonicalState<T, P> from_chart(const std::array<T, 2P>&) const;
 //     T chart_step(std::size_t j, const std::array<T, 2P>& u) const;  // the difference step in u_j
@@ -83,6 +86,11 @@ template <class C, class T, std::size_t P>
 concept HasDomainCheck = requires(const C& c, const CanonicalState<T, P>& x) { c.check(x); };
 
 template <class C, class T, std::size_t P>
+concept HasSymbolsInDomain = requires(const C& c, const CanonicalState<T, P>& x, std::span<T> out) {
+  c.symbols_in_domain(x, out);
+};
+
+template <class C, class T, std::size_t P>
 concept HasNewtonChart = requires(const C& c, const CanonicalState<T, P>& x, const std::array<T, 2 * P>& u,
                                   std::size_t j) {
   { c.to_chart(x) } -> std::same_as<std::array<T, 2 * P>>;
@@ -115,6 +123,11 @@ template <class E, class T, std::size_t P>
 struct FixedDeltaOf<E, T, P> {
   using type = typename E::FixedDelta;
 };
+
+// Out of line, so that the checks of the inner loops stay small enough to inline.
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_domain_error(const char* what) {
+  throw std::domain_error(what);
+}
 
 // The symbols' values at one state, on the stack (at most kMaxSymbols of them).
 template <class T>
@@ -173,15 +186,19 @@ class Propagator {
   // The mean state at time t: the angles moved along the frequencies. std::domain_error
   // if it is not finite.
   State mean_at(const T& t) const {
-    State m = mean_;
-    for (std::size_t i = 0; i < P; ++i) m[i] += frequencies_[i] * t;
-    require_finite(m, "the mean state is not finite at this time");
+    const State m = moved(t);
+    require_finite(m, kMeanNotFinite);
     return m;
   }
   // The state at time t: the mean state (secular) or the osculating one (full).
   State state(const T& t, TheoryTerms terms = TheoryTerms::full) const {
-    const State m = mean_at(t);
-    if (terms == TheoryTerms::secular) return m;
+    const State m = moved(t);
+    if (terms == TheoryTerms::secular) {
+      require_finite(m, kMeanNotFinite);
+      return m;
+    }
+    // Full: a non-finite m fails the domain check of the first transformation, or reaches
+    // its result, which is checked.
     if constexpr (HasFixedDelta<Evaluator, T, P>) {
       // m has the momenta of mean_: the last stage's coefficients at them are last_'s, and
       // the result is that of direct(m) to the bit.
@@ -207,13 +224,20 @@ class Propagator {
   }
 
  private:
+  static constexpr const char* kMeanNotFinite = "the mean state is not finite at this time";
+
+  State moved(const T& t) const {
+    State m = mean_;
+    for (std::size_t i = 0; i < P; ++i) m[i] += frequencies_[i] * t;
+    return m;
+  }
   static bool finite(const T& v) {
     using std::isfinite;
     return isfinite(v);
   }
   static void require_finite(const State& x, const char* message) {
     for (const T& v : x)
-      if (!finite(v)) throw std::domain_error(message);
+      if (!finite(v)) [[unlikely]] detail::throw_domain_error(message);
   }
   static std::array<T, P> angles(const State& x) {
     std::array<T, P> a;

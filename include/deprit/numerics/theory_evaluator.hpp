@@ -35,24 +35,48 @@ inline void require_pairs(const TheoryLayout& layout, std::size_t pairs) {
                                 std::to_string(pairs));
   if (layout.stages < 1) throw std::invalid_argument("the theory's layout has no transformation stages");
 }
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_no_stage(int stage) {
+  throw std::out_of_range("the theory has no transformation stage " + std::to_string(stage));
+}
+[[noreturn, gnu::cold, gnu::noinline]] inline void throw_symbol_count(std::size_t want, std::size_t got) {
+  throw std::invalid_argument("the compiled theory takes " + std::to_string(want) + " symbols, not " +
+                              std::to_string(got));
+}
 inline std::size_t stage_index(int stage, bool direct, int stages) {
-  if (stage < 1 || stage > stages)
-    throw std::out_of_range("the theory has no transformation stage " + std::to_string(stage));
+  if (stage < 1 || stage > stages) [[unlikely]] throw_no_stage(stage);
   return static_cast<std::size_t>((stage - 1) * 2 + (direct ? 0 : 1));
 }
+// The angles in pair order → the series' angle order: series angle j is pair pair_of[j]'s.
 template <std::size_t P>
-std::array<std::size_t, P> pair_array(const std::vector<std::size_t>& v) {
-  std::array<std::size_t, P> a{};
-  for (std::size_t k = 0; k < P; ++k) a[k] = v[k];
-  return a;
-}
-// The angles in pair order → the series' angle order.
-template <class T, std::size_t P>
-std::array<T, P> series_angles(const std::array<T, P>& angles, const std::array<std::size_t, P>& pair_of) {
-  std::array<T, P> a;
-  for (std::size_t j = 0; j < P; ++j) a[j] = angles[pair_of[j]];
-  return a;
-}
+class AngleOrder {
+ public:
+  AngleOrder() {
+    for (std::size_t k = 0; k < P; ++k) pair_of_[k] = k;
+  }
+  explicit AngleOrder(const std::vector<std::size_t>& pair_of) {
+    for (std::size_t k = 0; k < P; ++k) {
+      pair_of_[k] = pair_of[k];
+      identity_ = identity_ && pair_of[k] == k;
+    }
+  }
+  template <class T>
+  std::array<T, P> operator()(const std::array<T, P>& angles) const {
+    if (identity_) return angles;
+    return permuted(angles);
+  }
+  // The same without the test for the identity: the rates' inner loop, where the branch
+  // keeps GCC from inlining them (measured: 4 % more instructions per evaluation).
+  template <class T>
+  std::array<T, P> permuted(const std::array<T, P>& angles) const {
+    std::array<T, P> a;
+    for (std::size_t j = 0; j < P; ++j) a[j] = angles[pair_of_[j]];
+    return a;
+  }
+
+ private:
+  std::array<std::size_t, P> pair_of_{};
+  bool identity_ = true;
+};
 }  // namespace detail
 
 // Evaluates the series themselves (deprit::SeriesEvaluator): any order, no compilation.
@@ -66,7 +90,8 @@ class InterpretedTheory {
     detail::require_pairs(layout, P);
     TheoryLayout own = layout;
     if (theory.symbols) own.series_angles = theory.symbols->angles();
-    pair_of_ = detail::pair_array<P>(own.series_angle_pairs());
+    order_ = detail::AngleOrder<P>(own.series_angle_pairs());
+    deltas_.reserve(static_cast<std::size_t>(2 * stages_));
     for (int stage = 1; stage <= stages_; ++stage)
       for (bool direct : {true, false}) {
         std::vector<std::string> names;
@@ -80,14 +105,14 @@ class InterpretedTheory {
 
   int stages() const { return stages_; }
   std::array<T, 2 * P> delta(int stage, bool direct, std::span<const T> symbols, const std::array<T, P>& angles) const {
-    const auto a = detail::series_angles(angles, pair_of_);
+    const auto a = order_(angles);
     const auto v = deltas_[detail::stage_index(stage, direct, stages_)](symbols, std::span<const T>(a));
     std::array<T, 2 * P> d;
     for (std::size_t i = 0; i < 2 * P; ++i) d[i] = v[i];
     return d;
   }
   std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const {
-    const auto a = detail::series_angles(angles, pair_of_);
+    const auto a = order_(angles);
     const auto v = frequencies_.front()(symbols, std::span<const T>(a));
     std::array<T, P> f;
     for (std::size_t k = 0; k < P; ++k) f[k] = v[k];
@@ -106,7 +131,7 @@ class InterpretedTheory {
   }
 
   int stages_;
-  std::array<std::size_t, P> pair_of_{};      // series angle j is pair pair_of_[j]'s
+  detail::AngleOrder<P> order_;
   std::vector<SeriesEvaluator<T>> deltas_;     // stage 1 direct, stage 1 inverse, stage 2 direct, …
   std::vector<SeriesEvaluator<T>> frequencies_;  // one evaluator of the P frequencies
 };
@@ -240,7 +265,8 @@ class CompiledTheory {
   // Throws std::invalid_argument if the module lacks one of the layout's series.
   explicit CompiledTheory(const TheoryLayout& layout) : stages_(layout.stages) {
     detail::require_pairs(layout, P);
-    pair_of_ = detail::pair_array<P>(layout.series_angle_pairs());
+    order_ = detail::AngleOrder<P>(layout.series_angle_pairs());
+    deltas_.reserve(static_cast<std::size_t>(2 * stages_));
     for (int stage = 1; stage <= stages_; ++stage)
       for (bool direct : {true, false}) {
         std::array<std::size_t, 2 * P> series;
@@ -255,25 +281,22 @@ class CompiledTheory {
 
   int stages() const { return stages_; }
   std::array<T, 2 * P> delta(int stage, bool direct, std::span<const T> symbols, const std::array<T, P>& angles) const {
-    return deltas_[detail::stage_index(stage, direct, stages_)](module_symbols(symbols),
-                                                                detail::series_angles(angles, pair_of_));
+    return deltas_[detail::stage_index(stage, direct, stages_)](module_symbols(symbols), order_(angles));
   }
   std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const {
-    return frequencies_(module_symbols(symbols), detail::series_angles(angles, pair_of_));
+    return frequencies_(module_symbols(symbols), order_(angles));
   }
 
   // Δ of one transformation at fixed symbols as a function of the angles (in pair order)
   // alone, with the coefficients of its arguments computed once.
   class FixedDelta {
    public:
-    std::array<T, 2 * P> operator()(const std::array<T, P>& angles) const {
-      return at_(detail::series_angles(angles, pair_of_));
-    }
+    std::array<T, 2 * P> operator()(const std::array<T, P>& angles) const { return at_(order_(angles)); }
 
    private:
     friend class CompiledTheory;
     typename Set<2 * P>::AtFixedSymbols at_;
-    std::array<std::size_t, P> pair_of_{};
+    detail::AngleOrder<P> order_;
   };
   // Nothing without straight-line code. The propagator uses it for the last stage's direct
   // transformation along a trajectory, where the symbols — the mean momenta and the
@@ -285,7 +308,7 @@ class CompiledTheory {
     if (!at) return std::nullopt;
     FixedDelta f;
     f.at_ = std::move(*at);
-    f.pair_of_ = pair_of_;
+    f.order_ = order_;
     return f;
   }
   // Whether every transformation and the frequencies go through straight-line code.
@@ -296,16 +319,14 @@ class CompiledTheory {
 
  private:
   static std::array<T, Module::symbols> module_symbols(std::span<const T> symbols) {
-    if (symbols.size() != Module::symbols)
-      throw std::invalid_argument("the compiled theory takes " + std::to_string(Module::symbols) + " symbols, not " +
-                                  std::to_string(symbols.size()));
+    if (symbols.size() != Module::symbols) [[unlikely]] detail::throw_symbol_count(Module::symbols, symbols.size());
     std::array<T, Module::symbols> s;
     std::copy(symbols.begin(), symbols.end(), s.begin());
     return s;
   }
 
   int stages_;
-  std::array<std::size_t, P> pair_of_{};  // series angle j is pair pair_of_[j]'s
+  detail::AngleOrder<P> order_;
   std::vector<Set<2 * P>> deltas_;        // stage 1 direct, stage 1 inverse, stage 2 direct, …
   Set<P> frequencies_;
 };
@@ -329,24 +350,27 @@ class CompiledRates {
     if (coordinates_.symbol_count() != Module::symbols)
       throw std::invalid_argument("the coordinates give " + std::to_string(coordinates_.symbol_count()) +
                                   " symbols, the module takes " + std::to_string(Module::symbols));
-    pair_of_ = detail::pair_array<P>(layout.series_angle_pairs());
+    order_ = detail::AngleOrder<P>(layout.series_angle_pairs());
     std::array<std::size_t, 2 * P> series;
     for (std::size_t i = 0; i < 2 * P; ++i) series[i] = detail::series_index<Module>(layout.rate(i), "module");
     rates_ = detail::CompiledSet<Module, double, 2 * P, path>(series);
   }
+  // x inside the problem's domain, as an integrator checks first: the symbols come from the
+  // coordinates' symbols_in_domain where they have it (no second check).
   std::array<double, 2 * P> operator()(const CanonicalState<double, P>& x) const {
     std::array<double, Module::symbols> s;
-    coordinates_.symbols(x, std::span<double>(s));
+    if constexpr (HasSymbolsInDomain<Coordinates, double, P>) coordinates_.symbols_in_domain(x, std::span<double>(s));
+    else coordinates_.symbols(x, std::span<double>(s));
     std::array<double, P> angles;
     for (std::size_t k = 0; k < P; ++k) angles[k] = x[k];
-    return rates_(s, detail::series_angles(angles, pair_of_));
+    return rates_(s, order_.permuted(angles));
   }
   bool straight_line() const { return rates_.straight_line(); }
   const Coordinates& coordinates() const { return coordinates_; }
 
  private:
   Coordinates coordinates_;
-  std::array<std::size_t, P> pair_of_{};
+  detail::AngleOrder<P> order_;
   detail::CompiledSet<Module, double, 2 * P, path> rates_;
 };
 

@@ -441,15 +441,18 @@ class Parser {
       if (negative) exponent = -exponent;
     }
     if (is_letter(peek()) || peek() == '_') fail(pos_, found("a number must be followed by an operator", pos_));
-    const long shift = exponent - decimals;
-    std::string ten(static_cast<std::size_t>(shift < 0 ? -shift : shift) + 1, '0');
-    ten[0] = '1';
-    const Rational mantissa = Rational::parse(digits);
-    return shift >= 0 ? mantissa * Rational::parse(ten) : mantissa / Rational::parse(ten);
+    return exact_decimal(digits, exponent - decimals);
   }
 };
 
 }  // namespace
+
+Rational exact_decimal(const std::string& digits, long exponent) {
+  std::string ten(static_cast<std::size_t>(exponent < 0 ? -exponent : exponent) + 1, '0');
+  ten[0] = '1';
+  const Rational mantissa = Rational::parse(digits);
+  return exponent >= 0 ? mantissa * Rational::parse(ten) : mantissa / Rational::parse(ten);
+}
 
 Series parse_expression(std::string_view text, const SymbolSetPtr& symbols, const TextOrigin& origin) {
   if (!symbols) throw std::invalid_argument("parse_expression: no symbol set");

@@ -200,11 +200,7 @@ class FormulaParser {
       if (negative) exponent = -exponent;
     }
     if (is_letter(peek()) || peek() == '_') fail(pos_, "a number must be followed by an operator");
-    const long shift = exponent - decimals;
-    std::string ten(static_cast<std::size_t>(shift < 0 ? -shift : shift) + 1, '0');
-    ten[0] = '1';
-    const Rational mantissa = Rational::parse(digits);
-    return shift >= 0 ? mantissa * Rational::parse(ten) : mantissa / Rational::parse(ten);
+    return exact_decimal(digits, exponent - decimals);
   }
 };
 

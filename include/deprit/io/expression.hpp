@@ -28,6 +28,7 @@
 #include <string_view>
 
 #include "deprit/io/json.hpp"
+#include "deprit/kernel/rational.hpp"
 #include "deprit/kernel/series.hpp"
 
 namespace deprit {
@@ -42,6 +43,10 @@ struct TextOrigin {
 
 // Throws ParseError (source:line:column: message; columns count Unicode code points).
 Series parse_expression(std::string_view text, const SymbolSetPtr& symbols, const TextOrigin& origin = {});
+
+// digits·10^exponent exactly, for the decimals of expressions and formulas (io/formula.hpp):
+// "15", -2 is 3/20.
+Rational exact_decimal(const std::string& digits, long exponent);
 
 // The words the grammar reserves: cos, sin. No symbol or angle may be named so.
 bool is_reserved_word(std::string_view name);

@@ -13,6 +13,7 @@ option(DEPRIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(DEPRIT_BUILD_TESTS "Build the test suite" ON)
 option(DEPRIT_BUILD_BENCH "Build the benchmarks" ON)
 option(DEPRIT_FUZZ "Build the libFuzzer targets of the readers (clang; tests/fuzz)" OFF)
+option(DEPRIT_PYTHON "Build the Python package (python/) when pybind11 and NumPy are found" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -110,6 +111,29 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/deprit-config.cmake ${CMAKE_CURRENT_BI
 if(DEPRIT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python package (docs/python.md), when pybind11 and NumPy are there. Debian's
+# /usr/bin/python3 is the default interpreter: its dist-packages hold python3-numpy and
+# pybind11, which a pyenv Python first on PATH does not see. -DPython3_EXECUTABLE=... picks another.
+# Not under the sanitizers: an instrumented extension cannot be loaded by an uninstrumented python.
+if(DEPRIT_PYTHON AND DEPRIT_SANITIZE)
+  message(STATUS "deprit: not building the Python package under DEPRIT_SANITIZE")
+elseif(DEPRIT_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the deprit package")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    message(STATUS "deprit: building the Python package for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+    add_subdirectory(python)
+  else()
+    message(STATUS "deprit: not building the Python package (needs pybind11 and Python 3 with NumPy)")
+  endif()
 endif()
 if(DEPRIT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -3,6 +3,8 @@
 // clear refusal for a theory that names no model and is not the paper's.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "deprit/io/latex.hpp"
@@ -16,6 +18,13 @@ namespace {
 using namespace deprit;
 
 const std::string kModels = DEPRIT_MODELS_DIR;
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 // The theory.json of a problem, with its model's text when `with_model`.
 SeriesDocument theory_of(const Problem& p, int order, bool with_model = true) {
@@ -92,6 +101,15 @@ TEST(Documents, TheGenericDocumentForDuffing) {
   // Through the interchange format, as deprit latex reads it.
   const SeriesDocument read = read_series_json(write_series_json(doc), "duffing.json");
   EXPECT_EQ(theory_latex_document(read), tex);
+}
+
+TEST(Documents, TheModelsLatexNamesReachTheDocumentThroughTheTheory) {
+  const std::string text = file_text(kModels + "/duffing.toml") + "\n[latex]\nnames = { J = \"\\\\mathcal{J}\" }\n";
+  const SeriesDocument doc = read_series_json(write_series_json(theory_of(read_model(text, "named.toml"), 2)));
+  const std::string tex = theory_latex_document(doc);
+  EXPECT_TRUE(contains(tex, "\\dot{\\mathcal{J}} &=")) << tex.substr(0, 1500);
+  const std::string K1 = series_latex_equation(doc, "K1_1");
+  EXPECT_TRUE(contains(K1, "{\\mathcal{J}'}^{2}")) << K1;
 }
 
 TEST(Documents, TheModelPropertyRoundTrips) {

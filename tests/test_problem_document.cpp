@@ -167,7 +167,8 @@ TEST(ProblemDocument, MaxPrimesAndFactorOrder) {
 }
 
 TEST(ProblemDocument, SafeLatexMath) {
-  for (const char* ok : {"\\theta", "x_{1}", "\\mathcal{J}'", "\\bar{x}^{(2)}", "\\mathrm{Jz}", "a_1", "\\hat{p}_{\\phi}",
+  for (const char* ok : {"\\theta", "x_{1}", "\\mathcal{J}'", "\\bar{x}^{(2)}", "\\mathrm{Jz}", "a_1",
+                         "\\hat{p}_{\\phi}",
                          "\\,x", "\\{x\\}", "|q|", "\\text{in}"})
     EXPECT_TRUE(is_safe_latex_math(ok)) << ok;
   for (const char* bad : {"", "\\input{/etc/hostname}", "\\def\\x{y}", "x}", "{x", "}{", "$x$", "x % y", "#1", "a&b",
@@ -193,7 +194,8 @@ TEST(ProblemDocument, RefusesWhatIsNotItsTheory) {
 }
 
 TEST(ProblemDocument, TheGaugeSaysWhatItFixes) {
-  const std::string tex = problem_latex_document(attitude::problem(), theory_of(attitude::problem(), 3, false, "paper"));
+  const Problem& a = attitude::problem();
+  const std::string tex = problem_latex_document(a, theory_of(a, 3, false, "paper"));
   EXPECT_TRUE(contains(tex, "Gauge \\texttt{paper}: in stage 1 the part of $W^{(1)}_{3}$ free of $\\mu$ is the value "
                             "at $\\mu = 0$ of its even harmonics; every other generator term has zero mean."))
       << tex.substr(0, 2000);
@@ -229,7 +231,8 @@ void expect_compiles(const std::string& tex, const std::string& what) {
 }
 
 TEST(ProblemDocument, CompilesWithPdflatex) {
-  if (!on_path("pdflatex")) GTEST_SKIP() << "pdflatex is not installed (Debian: texlive-latex-base texlive-latex-extra)";
+  if (!on_path("pdflatex"))
+    GTEST_SKIP() << "pdflatex is not installed (Debian: texlive-latex-base texlive-latex-extra)";
   expect_compiles(problem_latex_document(duffing(), theory_of(duffing(), 5)), "duffing");
   expect_compiles(problem_latex_document(pendulum(), theory_of(pendulum(), 6)), "pendulum");
   // The paper's problem in the generic form: two stages, long equations that must break.

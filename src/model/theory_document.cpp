@@ -39,14 +39,6 @@ std::string variable_name(const std::string& variable, int stage) {
   return it == names.end() ? latex_escape_math(variable) : it->second;
 }
 
-const char* kPreamble = R"(\documentclass[10pt]{article}
-\usepackage[a4paper,margin=2cm]{geometry}
-\usepackage{amsmath,amssymb}
-\allowdisplaybreaks
-\setlength{\parindent}{0pt}
-\setlength{\parskip}{4pt}
-)";
-
 }  // namespace
 
 int variables_of(const std::string& name) {
@@ -84,7 +76,7 @@ std::string theory_latex_document(const SeriesDocument& doc, const DocumentOptio
   while (doc.find("K2_" + std::to_string(order + 1))) ++order;
   if (order < 1 || !doc.find("n_mu") || !doc.find("K1_0"))
     throw std::invalid_argument("not a deprit attitude theory: it lacks K2_m, K1_m or n_mu");
-  std::string out = kPreamble;
+  std::string out = latex_document_preamble();
   const std::string title =
       options.title.empty() ? "deprit: the double-averaged attitude theory of order " + std::to_string(order) : options.title;
   out += "\\title{" + title + "}\n\\author{}\n\\date{}\n\\begin{document}\n\\maketitle\n\n";

@@ -21,6 +21,10 @@ struct DocumentOptions {
   bool brief = false;  // the Hamiltonian, the normal forms and the frequencies only
 };
 
+// The documents' preamble (the paper's and the generic one): article, A4 with 2 cm margins,
+// amsmath and amssymb, display breaks allowed across pages.
+const char* latex_document_preamble();
+
 // Whether a piece of math-mode LaTeX written by a model's author (its [latex] notation,
 // which travels inside a theory file and so is data too) can only typeset: at most 128
 // characters of letters, digits, spaces and ' _ ^ ( ) [ ] , . + - * / | < > =, braces that

@@ -14,7 +14,7 @@ set_target_properties(deprit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # interpreter's platlib of the posix_prefix scheme (lib/python3.X/site-packages).
 if(NOT DEFINED DEPRIT_PYTHON_INSTALL_DIR)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c
-    "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'})[2:])"
+    "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}), '/'))"
     OUTPUT_VARIABLE default_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(DEPRIT_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING "Where cmake --install puts the Python package (relative to the prefix, or absolute)")
 endif()
@@ -47,4 +47,11 @@ if(DEPRIT_BUILD_TESTS)
     set_tests_properties(python.${name} PROPERTIES LABELS python
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DEPRIT_CLI=$<TARGET_FILE:deprit_cli>;DEPRIT_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+  # The installed package, imported away from the build tree.
+  if(NOT IS_ABSOLUTE ${DEPRIT_PYTHON_INSTALL_DIR})
+    add_test(NAME python.install COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+      -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-test -DDIR=${DEPRIT_PYTHON_INSTALL_DIR}
+      -DPYTHON=${Python3_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+    set_tests_properties(python.install PROPERTIES LABELS python)
+  endif()
 endif()

@@ -178,6 +178,8 @@ TEST_F(ModelFile, TheNotation) {
   expect_error(std::string(kBase) + "[latex]\nnames = { zeta = \"\\\\zeta\" }\n", 23, 11, "unknown symbol or angle 'zeta'");
   expect_error(std::string(kBase) + "[latex]\ncircle_angles = { s = \"i\" }\n", 23, 19, "not the cosine of a circle pair");
   expect_error(std::string(kBase) + "[latex]\nmax_primes = { J = -1 }\n", 23, 20, "max_primes must be between 0 and 30");
+  expect_error(std::string(kBase) + "[latex]\nnames = { J = \"\\\\input{x}\" }\n", 23, 15, "is not a LaTeX name deprit accepts");
+  EXPECT_NO_THROW(read_model_file(write(std::string(kBase) + "[latex]\nnames = { J = \"\\\\mathcal{J}_0\" }\n")));
 }
 
 // [values] after the derivative rules (line 13 on).

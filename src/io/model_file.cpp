@@ -10,6 +10,7 @@
 #include "deprit/io/expression.hpp"
 #include "deprit/io/input_file.hpp"
 #include "deprit/io/text.hpp"
+#include "deprit/model/problem_document.hpp"
 
 namespace deprit {
 
@@ -465,6 +466,16 @@ class Reader {
     }
   }
 
+  // The model travels inside its theories and reaches their LaTeX: a name is math-mode
+  // LaTeX from a short list of safe commands, refused here at its position.
+  std::string latex_name(const toml::node& v) const {
+    std::string tex = string_of(v, "a LaTeX name");
+    if (!is_safe_latex_math(tex))
+      fail(at(v.source()), "'" + tex + "' is not a LaTeX name deprit accepts: letters, digits, braces, _ ^ ' and the "
+                                       "Greek letters, fonts and accents (docs/models.md)");
+    return tex;
+  }
+
   void read_latex(const toml::node* node) {
     if (!node) return;
     const toml::table& t = table_of(*node, "[latex]");
@@ -475,14 +486,14 @@ class Reader {
       return std::string(k.str());
     };
     if (const toml::node* n = t.get("names"))
-      for (auto&& [k, v] : table_of(*n, "names")) problem_.notation.names[known(k)] = string_of(v, "a LaTeX name");
+      for (auto&& [k, v] : table_of(*n, "names")) problem_.notation.names[known(k)] = latex_name(v);
     if (const toml::node* n = t.get("circle_angles"))
       for (auto&& [k, v] : table_of(*n, "circle_angles")) {
         const std::string c = known(k);
         const auto i = problem_.symbols->find_symbol(c);
         const auto pair = i ? problem_.symbols->circle_of(*i) : std::nullopt;
         if (!pair || pair->cos_index != *i) fail(at(k.source()), "'" + c + "' is not the cosine of a circle pair");
-        problem_.notation.circle_angles[c] = string_of(v, "a LaTeX name");
+        problem_.notation.circle_angles[c] = latex_name(v);
       }
     if (const toml::node* n = t.get("max_primes"))
       for (auto&& [k, v] : table_of(*n, "max_primes")) {

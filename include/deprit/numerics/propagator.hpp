@@ -31,6 +31,11 @@
 //                             const std::array<T, P>& angles) const;  // Δ of the coordinates
 //     std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const;
 //   the frequencies dq_i/dt = n_<q_i> in pair order, and optionally
+//     static constexpr std::size_t symbol_count = N;  // with delta and frequencies also
+//                                                     // taking const std::array<T, N>&
+//   for an evaluator of a fixed number of symbols (a compiled module): the propagator then
+//   keeps the symbols in that array and hands it over as it is (a copy of them into the
+//   module's array, read back at once, cost 5 % of a state in store-forwarding stalls), and
 //     using FixedDelta = …;   // callable as FixedDelta(angles) -> std::array<T, 2P>
 //     std::optional<FixedDelta> fixed_delta(int stage, bool direct, std::span<const T> symbols) const;
 //   Δ at fixed symbols as a function of the angles alone: along a trajectory the mean
@@ -129,10 +134,24 @@ struct FixedDeltaOf<E, T, P> {
   throw std::domain_error(what);
 }
 
-// The symbols' values at one state, on the stack (at most kMaxSymbols of them).
-template <class T>
+// How many symbols an evaluator takes: exactly E::symbol_count, or any number up to
+// kMaxSymbols.
+template <class E>
+struct SymbolCapacity {
+  static constexpr bool exact = false;
+  static constexpr std::size_t value = kMaxSymbols;
+};
+template <class E>
+  requires requires { { E::symbol_count } -> std::convertible_to<std::size_t>; }
+struct SymbolCapacity<E> {
+  static constexpr bool exact = true;
+  static constexpr std::size_t value = E::symbol_count;
+};
+
+// The symbols' values at one state, on the stack.
+template <class T, std::size_t N>
 struct SymbolValues {
-  std::array<T, kMaxSymbols> values;
+  std::array<T, N> values;
   std::size_t count = 0;
   std::span<T> span() { return {values.data(), count}; }
   std::span<const T> view() const { return {values.data(), count}; }
@@ -146,6 +165,12 @@ class Propagator {
   using State = CanonicalState<T, P>;
   using Chart = std::array<T, 2 * P>;
 
+ private:
+  using Capacity = detail::SymbolCapacity<Evaluator>;
+  using Symbols = detail::SymbolValues<T, Capacity::value>;
+
+ public:
+
   // The osculating state at t = 0. Throws std::domain_error: the Coordinates' own message
   // for a state outside the domain, kLeavesDomain when a transformation leaves it, and
   // Newton's failures; std::invalid_argument for a theory without stages or more symbols
@@ -155,11 +180,11 @@ class Propagator {
     stages_ = theory_.stages();
     if (stages_ < 1) throw std::invalid_argument("the theory has no transformation stages");
     count_ = coordinates_.symbol_count();
-    if (count_ > kMaxSymbols)
-      throw std::invalid_argument("the problem has " + std::to_string(count_) + " symbols, more than " +
-                                  std::to_string(kMaxSymbols));
+    if (Capacity::exact ? count_ != Capacity::value : count_ > Capacity::value)
+      throw std::invalid_argument("the problem has " + std::to_string(count_) + " symbols; the theory takes " +
+                                  (Capacity::exact ? "" : "at most ") + std::to_string(Capacity::value));
     {
-      detail::SymbolValues<T> s{};
+      Symbols s{};
       s.count = count_;
       coordinates_.symbols(osculating_, s.span());  // the user's state: its own message
     }
@@ -168,7 +193,8 @@ class Propagator {
     for (int stage = 1; stage <= stages_; ++stage) mean_ = apply(stage, false, mean_);
     if (method == MeanMethod::newton) mean_ = invert_direct(mean_);
     const auto s = transformed_symbols(mean_);
-    frequencies_ = theory_.frequencies(s.view(), angles(mean_));
+    if constexpr (Capacity::exact) frequencies_ = theory_.frequencies(s.values, angles(mean_));
+    else frequencies_ = theory_.frequencies(s.view(), angles(mean_));
     for (const T& f : frequencies_)
       if (!finite(f)) throw std::domain_error("the secular frequencies are not finite at the mean state");
     if constexpr (HasFixedDelta<Evaluator, T, P>) last_ = theory_.fixed_delta(stages_, true, s.view());
@@ -246,8 +272,8 @@ class Propagator {
   }
 
   // The symbols at a state a transformation made: a domain failure there is the theory's.
-  detail::SymbolValues<T> transformed_symbols(const State& x) const {
-    detail::SymbolValues<T> s;
+  Symbols transformed_symbols(const State& x) const {
+    Symbols s;
     s.count = count_;
     try {
       coordinates_.symbols(x, s.span());
@@ -271,7 +297,9 @@ class Propagator {
   // x is the checked input or what a transformation made of it.
   State apply(int stage, bool direct, const State& x) const {
     const auto s = transformed_symbols(x);
-    const auto d = theory_.delta(stage, direct, s.view(), angles(x));
+    std::array<T, 2 * P> d;
+    if constexpr (Capacity::exact) d = theory_.delta(stage, direct, s.values, angles(x));
+    else d = theory_.delta(stage, direct, s.view(), angles(x));
     State y = x;
     for (std::size_t i = 0; i < 2 * P; ++i) y[i] += d[i];
     return y;

@@ -64,12 +64,19 @@ class AngleOrder {
     if (identity_) return angles;
     return permuted(angles);
   }
-  // The same without the test for the identity: the rates' inner loop, where the branch
-  // keeps GCC from inlining them (measured: 4 % more instructions per evaluation).
   template <class T>
   std::array<T, P> permuted(const std::array<T, P>& angles) const {
     std::array<T, P> a;
     for (std::size_t j = 0; j < P; ++j) a[j] = angles[pair_of_[j]];
+    return a;
+  }
+  // The angles of a canonical state (its first P coordinates) in the series' order, without
+  // the test for the identity: the rates' inner loop, where the branch keeps GCC from
+  // inlining them (4 % more instructions per evaluation).
+  template <class T>
+  std::array<T, P> of_state(const std::array<T, 2 * P>& x) const {
+    std::array<T, P> a;
+    for (std::size_t j = 0; j < P; ++j) a[j] = x[pair_of_[j]];
     return a;
   }
 
@@ -279,12 +286,21 @@ class CompiledTheory {
     frequencies_ = Set<P>(f);
   }
 
+  static constexpr std::size_t symbol_count = Module::symbols;
+  using Symbols = std::array<T, Module::symbols>;
+
   int stages() const { return stages_; }
+  std::array<T, 2 * P> delta(int stage, bool direct, const Symbols& symbols, const std::array<T, P>& angles) const {
+    return deltas_[detail::stage_index(stage, direct, stages_)](symbols, order_(angles));
+  }
   std::array<T, 2 * P> delta(int stage, bool direct, std::span<const T> symbols, const std::array<T, P>& angles) const {
-    return deltas_[detail::stage_index(stage, direct, stages_)](module_symbols(symbols), order_(angles));
+    return delta(stage, direct, module_symbols(symbols), angles);
+  }
+  std::array<T, P> frequencies(const Symbols& symbols, const std::array<T, P>& angles) const {
+    return frequencies_(symbols, order_(angles));
   }
   std::array<T, P> frequencies(std::span<const T> symbols, const std::array<T, P>& angles) const {
-    return frequencies_(module_symbols(symbols), order_(angles));
+    return frequencies(module_symbols(symbols), angles);
   }
 
   // Δ of one transformation at fixed symbols as a function of the angles (in pair order)
@@ -361,9 +377,7 @@ class CompiledRates {
     std::array<double, Module::symbols> s;
     if constexpr (HasSymbolsInDomain<Coordinates, double, P>) coordinates_.symbols_in_domain(x, std::span<double>(s));
     else coordinates_.symbols(x, std::span<double>(s));
-    std::array<double, P> angles;
-    for (std::size_t k = 0; k < P; ++k) angles[k] = x[k];
-    return rates_(s, order_.permuted(angles));
+    return rates_(s, order_.of_state(x));
   }
   bool straight_line() const { return rates_.straight_line(); }
   const Coordinates& coordinates() const { return coordinates_; }

@@ -170,11 +170,10 @@ class Propagator {
   using Symbols = detail::SymbolValues<T, Capacity::value>;
 
  public:
-
   // The osculating state at t = 0. Throws std::domain_error: the Coordinates' own message
   // for a state outside the domain, kLeavesDomain when a transformation leaves it, and
-  // Newton's failures; std::invalid_argument for a theory without stages or more symbols
-  // than kMaxSymbols.
+  // Newton's failures; std::invalid_argument for a theory without stages, or a number of
+  // symbols the theory does not take (more than kMaxSymbols, or not its symbol_count).
   Propagator(Evaluator theory, Coordinates coordinates, const State& osculating, MeanMethod method = MeanMethod::newton)
       : theory_(std::move(theory)), coordinates_(std::move(coordinates)), osculating_(osculating) {
     stages_ = theory_.stages();

@@ -178,11 +178,16 @@ TEST(ProblemDocument, SafeLatexMath) {
 }
 
 // The model travels inside the theory file: its LaTeX is data, and a command is refused.
+// The model reader refuses such names at their position (test_model_file.cpp); a Problem
+// built in C++ reaches the document with them, which refuses them too.
 TEST(ProblemDocument, RefusesNotationThatRunsCommands) {
-  const Problem p = duffing_with("names = { J = \"\\\\input{/etc/hostname}\" }");
+  EXPECT_THROW(duffing_with("names = { J = \"\\\\input{/etc/hostname}\" }"), ParseError);
+  Problem p = duffing();
+  p.notation.names["J"] = "\\input{/etc/hostname}";
   EXPECT_THROW(problem_latex_document(p, theory_of(p, 1)), std::invalid_argument);
   EXPECT_THROW(problem_latex_left_side(p, "H_0"), std::invalid_argument);
-  const Problem q = duffing_with("names = { theta = \"\\\\theta}\" }");
+  Problem q = duffing();
+  q.notation.names["theta"] = "\\theta}";
   EXPECT_THROW(problem_latex_document(q, theory_of(q, 1)), std::invalid_argument);
 }
 

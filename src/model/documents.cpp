@@ -17,10 +17,10 @@ bool same_rules(const std::vector<StateFunctionRule>& a, const std::vector<State
   for (const auto& rule : a) {
     const auto other = std::find_if(b.begin(), b.end(), [&](const auto& r) { return r.symbol == rule.symbol; });
     if (other == b.end() || other->derivatives.size() != rule.derivatives.size()) return false;
-    for (const auto& [p, d] : rule.derivatives) {
+    for (const auto& derivative : rule.derivatives) {
       const auto e = std::find_if(other->derivatives.begin(), other->derivatives.end(),
-                                  [&](const auto& x) { return x.first == p; });
-      if (e == other->derivatives.end() || !(e->second == d)) return false;
+                                  [&](const auto& x) { return x.first == derivative.first; });
+      if (e == other->derivatives.end() || !(e->second == derivative.second)) return false;
     }
   }
   return true;

@@ -17,7 +17,11 @@ add_library(deprit_fuzz_io STATIC
   ${PROJECT_SOURCE_DIR}/src/kernel/calculus.cpp
   ${PROJECT_SOURCE_DIR}/src/io/text.cpp
   ${PROJECT_SOURCE_DIR}/src/io/expression.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/formula.cpp
   ${PROJECT_SOURCE_DIR}/src/io/model_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/latex.cpp
+  ${PROJECT_SOURCE_DIR}/src/io/circle_polynomial.cpp
+  ${PROJECT_SOURCE_DIR}/src/model/problem_document.cpp
   ${PROJECT_SOURCE_DIR}/src/model/problem.cpp
   ${PROJECT_SOURCE_DIR}/src/engine/averaging.cpp
   ${PROJECT_SOURCE_DIR}/src/engine/homological.cpp

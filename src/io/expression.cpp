@@ -414,44 +414,46 @@ class Parser {
     fail(at, found("expected a number, a symbol, '(' or cos/sin", at));
   }
 
-  // digits ('.' digits)? ([eE] sign? digits)?, exactly.
   Rational read_number() {
-    std::string digits;
-    long decimals = 0;
-    while (is_digit(peek())) digits += text_[pos_++];
-    if (peek() == '.') {
-      ++pos_;
-      if (!is_digit(peek()) && digits.empty()) fail(pos_, "expected a digit");
-      while (is_digit(peek())) {
-        digits += text_[pos_++];
-        ++decimals;
-      }
-    }
-    long exponent = 0;
-    if (peek() == 'e' || peek() == 'E') {
-      const std::size_t at = pos_;
-      ++pos_;
-      bool negative = false;
-      if (peek() == '+' || peek() == '-') negative = text_[pos_++] == '-';
-      if (!is_digit(peek())) fail(at, "expected the digits of an exponent");
-      while (is_digit(peek())) {
-        exponent = exponent * 10 + (text_[pos_++] - '0');
-        if (exponent > kMaxExponent) fail(at, "the exponent of the number is too large");
-      }
-      if (negative) exponent = -exponent;
-    }
+    DecimalScan d = scan_decimal(text_, pos_);
+    if (!d.value) fail(d.error_at, d.error);
     if (is_letter(peek()) || peek() == '_') fail(pos_, found("a number must be followed by an operator", pos_));
-    return exact_decimal(digits, exponent - decimals);
+    return std::move(*d.value);
   }
 };
 
 }  // namespace
 
-Rational exact_decimal(const std::string& digits, long exponent) {
-  std::string ten(static_cast<std::size_t>(exponent < 0 ? -exponent : exponent) + 1, '0');
+DecimalScan scan_decimal(std::string_view text, std::size_t& pos) {
+  auto digit = [&] { return pos < text.size() && is_digit(text[pos]); };
+  std::string digits;
+  long decimals = 0;
+  while (digit()) digits += text[pos++];
+  if (pos < text.size() && text[pos] == '.') {
+    ++pos;
+    while (digit()) {
+      digits += text[pos++];
+      ++decimals;
+    }
+  }
+  if (digits.empty()) return {std::nullopt, pos, "expected a digit"};
+  long exponent = 0;
+  if (pos < text.size() && (text[pos] == 'e' || text[pos] == 'E')) {
+    const std::size_t at = pos++;
+    bool negative = false;
+    if (pos < text.size() && (text[pos] == '+' || text[pos] == '-')) negative = text[pos++] == '-';
+    if (!digit()) return {std::nullopt, at, "expected the digits of an exponent"};
+    while (digit()) {
+      exponent = exponent * 10 + (text[pos++] - '0');
+      if (exponent > kMaxExponent) return {std::nullopt, at, "the exponent of the number is too large"};
+    }
+    if (negative) exponent = -exponent;
+  }
+  const long shift = exponent - decimals;
+  std::string ten(static_cast<std::size_t>(shift < 0 ? -shift : shift) + 1, '0');
   ten[0] = '1';
   const Rational mantissa = Rational::parse(digits);
-  return exponent >= 0 ? mantissa * Rational::parse(ten) : mantissa / Rational::parse(ten);
+  return {shift >= 0 ? mantissa * Rational::parse(ten) : mantissa / Rational::parse(ten)};
 }
 
 Series parse_expression(std::string_view text, const SymbolSetPtr& symbols, const TextOrigin& origin) {

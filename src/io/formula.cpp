@@ -9,7 +9,7 @@ namespace deprit {
 
 namespace {
 constexpr int kMaxDepth = 200;       // nesting: hostile input cannot exhaust the stack
-constexpr long kMaxExponent = 10000;  // of a power, or of 10 in a decimal
+constexpr long kMaxExponent = 10000;  // of a power
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 }  // namespace
@@ -174,33 +174,11 @@ class FormulaParser {
     }
     fail(at, "expected a number, a name, '(' or sqrt");
   }
-  // digits ('.' digits)? ([eE] sign? digits)?, exactly.
   Rational number() {
-    std::string digits;
-    long decimals = 0;
-    while (is_digit(peek())) digits += text_[pos_++];
-    if (peek() == '.') {
-      ++pos_;
-      while (is_digit(peek())) {
-        digits += text_[pos_++];
-        ++decimals;
-      }
-    }
-    if (digits.empty()) fail(pos_, "expected a digit");
-    long exponent = 0;
-    if (peek() == 'e' || peek() == 'E') {
-      const std::size_t at = pos_++;
-      bool negative = false;
-      if (peek() == '+' || peek() == '-') negative = text_[pos_++] == '-';
-      if (!is_digit(peek())) fail(at, "expected the digits of an exponent");
-      while (is_digit(peek())) {
-        exponent = exponent * 10 + (text_[pos_++] - '0');
-        if (exponent > kMaxExponent) fail(at, "the exponent of the number is too large");
-      }
-      if (negative) exponent = -exponent;
-    }
+    DecimalScan d = scan_decimal(text_, pos_);
+    if (!d.value) fail(d.error_at, d.error);
     if (is_letter(peek()) || peek() == '_') fail(pos_, "a number must be followed by an operator");
-    return exact_decimal(digits, exponent - decimals);
+    return std::move(*d.value);
   }
 };
 

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -44,9 +45,15 @@ struct TextOrigin {
 // Throws ParseError (source:line:column: message; columns count Unicode code points).
 Series parse_expression(std::string_view text, const SymbolSetPtr& symbols, const TextOrigin& origin = {});
 
-// digits·10^exponent exactly, for the decimals of expressions and formulas (io/formula.hpp):
-// "15", -2 is 3/20.
-Rational exact_decimal(const std::string& digits, long exponent);
+// The number digits ('.' digits)? ([eE] sign? digits)? at text[pos], exactly (0.1 is 1/10),
+// for expressions and formulas (io/formula.hpp); pos moves past it. A malformed number
+// gives no value, with where and why.
+struct DecimalScan {
+  std::optional<Rational> value;
+  std::size_t error_at = 0;
+  const char* error = "";
+};
+DecimalScan scan_decimal(std::string_view text, std::size_t& pos);
 
 // The words the grammar reserves: cos, sin. No symbol or angle may be named so.
 bool is_reserved_word(std::string_view name);

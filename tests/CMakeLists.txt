@@ -8,7 +8,7 @@ set(DEPRIT_TESTS
   test_directory_lock test_attitude test_homological test_gauge test_triangle test_averaging test_transformation test_theory
   test_expression test_formula test_problem test_model_file test_models)
 list(APPEND DEPRIT_TESTS test_rigid_body test_cases)
-list(APPEND DEPRIT_TESTS test_problem_document test_documents)
+list(APPEND DEPRIT_TESTS test_problem_document test_documents test_problem_coordinates)
 foreach(t IN LISTS DEPRIT_TESTS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     add_executable(${t} ${t}.cpp)

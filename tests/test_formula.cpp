@@ -28,7 +28,17 @@ TEST(Formula, ValuesAgreeWithTheArithmeticWrittenOut) {
     EXPECT_DOUBLE_EQ(value("sqrt(1 - cI^2)", {L, M, c}), std::sqrt(1 - c * c));
     EXPECT_DOUBLE_EQ(value("-L^2*M/(2*M - 1.5e-1) + 3/4", {L, M, c}), -(L * L) * M / (2 * M - 0.15) + 0.75);
     EXPECT_DOUBLE_EQ(value("M^(-2) - -L", {L, M, c}), 1 / (M * M) + L);
+    EXPECT_DOUBLE_EQ(value("M*cos(acos(cI))", {L, M, c}), M * std::cos(std::acos(c)));
+    EXPECT_DOUBLE_EQ(value("sin(L) + asin(cI)/2", {L, M, c}), std::sin(L) + std::asin(c) / 2);
+    EXPECT_DOUBLE_EQ(value("atan(L/M) - exp(cI)*log(M)", {L, M, c}), std::atan(L / M) - std::exp(c) * std::log(M));
   }
+}
+
+TEST(Formula, AFunctionsNameIsASymbolsUnlessAParenthesisFollows) {
+  const std::vector<std::string> names = {"log", "x"};
+  const std::vector<double> v = {2, 0.5};
+  EXPECT_EQ(Formula("log*x", names)(std::span<const double>(v)), 1);
+  EXPECT_EQ(Formula("log (x)", names)(std::span<const double>(v)), std::log(0.5));
 }
 
 TEST(Formula, PrecedenceAndSigns) {
@@ -51,6 +61,11 @@ TEST(Formula, ExactConstantsInEveryType) {
 TEST(Formula, OutsideTheDomainGivesNonFiniteValues) {
   EXPECT_TRUE(std::isnan(value("sqrt(1 - cI^2)", {0, 0, 2})));
   EXPECT_FALSE(std::isfinite(value("L/M", {1, 0, 0})));
+  EXPECT_TRUE(std::isnan(value("acos(cI)", {0, 0, 1.5})));
+  EXPECT_TRUE(std::isnan(value("asin(cI)", {0, 0, -1.5})));
+  EXPECT_TRUE(std::isnan(value("log(cI)", {0, 0, -1})));
+  EXPECT_FALSE(std::isfinite(value("log(cI)", {0, 0, 0})));
+  EXPECT_EQ(value("acos(cI)", {0, 0, 1}), 0);
 }
 
 void expect_error(const char* text, std::size_t line, std::size_t column, const std::string& words) {
@@ -70,6 +85,8 @@ TEST(Formula, ErrorsAtTheirPosition) {
   expect_error("L + theta", 3, 12, "unknown name 'theta'");
   expect_error("L^0.5", 3, 10, "the exponent must be an integer");
   expect_error("sqrt L", 3, 13, "expected '('");
+  expect_error("cos", 3, 11, "expected '('");
+  expect_error("tan(L)", 3, 8, "unknown name 'tan'");
   expect_error("(L", 3, 10, "expected ')'");
   expect_error("L\n  M", 4, 3, "expected an operator");
   expect_error("2L", 3, 9, "a number must be followed by an operator");

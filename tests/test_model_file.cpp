@@ -199,6 +199,41 @@ TEST_F(ModelFile, TheValuesOfTheStateFunctions) {
   expect_error(with("c = \"1/K +\"\ns = \"1\""), 14, 11, "expected a number, a name");
 }
 
+TEST_F(ModelFile, NewtonsChart) {
+  // Lines 12-16: s's rule, [values] c = 1/K, s = sqrt(1 - c^2), [chart]; line 17 the entry.
+  auto with = [&](const std::string& entry) {
+    return edit(12, "s = { K = \"c/K\" }\n[values]\nc = \"1/K\"\ns = \"sqrt(1 - c^2)\"\n[chart]\n" + entry);
+  };
+  const Problem p = read_model_file(write(with("K = { coordinate = \"u\", value = \"acos(c)\", inverse = \"1/cos(u)\" }")));
+  ASSERT_EQ(p.chart.size(), 1u);
+  EXPECT_EQ(p.chart[0].momentum, "K");
+  EXPECT_EQ(p.chart[0].name, "u");
+  EXPECT_EQ(p.chart_names(), (std::vector<std::string>{"J", "K", "beta", "c", "s", "u"}));
+  const std::vector<double> at = {0, 2, 0, 0.5, 0, 0};  // J, K, beta, c, s, u
+  const double u = p.chart[0].value(std::span<const double>(at));
+  EXPECT_DOUBLE_EQ(u, std::acos(0.5));
+  const std::vector<double> back = {0, 0, 0, 0, 0, u};
+  EXPECT_DOUBLE_EQ(p.chart[0].inverse(std::span<const double>(back)), 2);
+  EXPECT_TRUE(read_model_file(write(kBase)).chart.empty());
+
+  expect_error(with("theta = { coordinate = \"u\", value = \"1\", inverse = \"1\" }"), 17, 1,
+               "'theta' is not a momentum");
+  expect_error(with("K = { coordinate = \"beta\", value = \"1\", inverse = \"1\" }"), 17, 20,
+               "'beta' is already a name of the model");
+  expect_error(with("K = { coordinate = \"u\", value = \"1\" }"), 17, 5, "missing key inverse");
+  expect_error(with("K = { coordinate = \"u\", value = \"1\", inverse = \"1\", step = 1 }"), 17, 53,
+               "unknown key 'step'");
+  expect_error(with("K = { coordinate = \"u\", value = \"u\", inverse = \"1\" }"), 17, 34,
+               "the value of the chart coordinate 'u' uses 'u'");
+  expect_error(with("K = { coordinate = \"u\", value = \"c\", inverse = \"K*u\" }"), 17, 49,
+               "the inverse of the chart coordinate 'u' uses 'K'");
+  expect_error(with("K = { coordinate = \"u\", value = \"c\", inverse = \"s/u\" }"), 17, 49,
+               "the inverse of the chart coordinate 'u' uses 's'");
+  expect_error(with("K = { coordinate = \"u\", value = \"acos(c\", inverse = \"1\" }"), 17, 40, "expected ')'");
+  expect_error(edit(12, "s = { K = \"c/K\" }\n[chart]\nK = { coordinate = \"u\", value = \"c\", inverse = \"u\" }"), 13,
+               1, "[chart] needs the state functions' [values]");
+}
+
 TEST_F(ModelFile, MissingFile) { EXPECT_THROW(read_model_file((dir_ / "absent.toml").string()), std::runtime_error); }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "deprit/io/formula.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <string_view>
 #include <utility>
 
 #include "deprit/io/json.hpp"
@@ -12,6 +14,17 @@ constexpr int kMaxDepth = 200;       // nesting: hostile input cannot exhaust th
 constexpr long kMaxExponent = 10000;  // of a power
 bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+std::optional<Formula::Op> function_named(std::string_view name) {
+  using Op = Formula::Op;
+  static constexpr std::pair<std::string_view, Op> functions[] = {
+      {"sqrt", Op::sqrt}, {"cos", Op::cos}, {"sin", Op::sin}, {"acos", Op::acos},
+      {"asin", Op::asin}, {"atan", Op::atan}, {"exp", Op::exp}, {"log", Op::log}};
+  for (const auto& [n, op] : functions)
+    if (n == name) return op;
+  return std::nullopt;
+}
+bool is_function(Formula::Op op) { return op >= Formula::Op::sqrt; }
 }  // namespace
 
 // Recursive descent straight into postfix code.
@@ -69,7 +82,7 @@ class FormulaParser {
   void emit(Formula::Op op, std::size_t index = 0, int exponent = 0) {
     out_.program_.push_back({op, index, exponent});
     if (op == Formula::Op::number || op == Formula::Op::name) out_.depth_ = std::max(out_.depth_, ++stack_);
-    else if (op != Formula::Op::negate && op != Formula::Op::power && op != Formula::Op::sqrt) --stack_;
+    else if (op != Formula::Op::negate && op != Formula::Op::power && !is_function(op)) --stack_;
   }
   void nest(int depth) const {
     if (depth > kMaxDepth) fail(pos_, "the formula is nested too deeply");
@@ -154,11 +167,14 @@ class FormulaParser {
       while (end < text_.size() && (is_letter(text_[end]) || is_digit(text_[end]) || text_[end] == '_')) ++end;
       const std::string_view name = text_.substr(pos_, end - pos_);
       pos_ = end;
-      if (name == "sqrt") {
+      // A function's name followed by '(' (a name is never followed by one otherwise), so
+      // that a model may still call a symbol "log".
+      const auto f = function_named(name);
+      if (f && (skip_space(), peek() == '(' || std::find(names_.begin(), names_.end(), name) == names_.end())) {
         expect('(');
         sum(depth + 1);
         expect(')');
-        emit(Formula::Op::sqrt);
+        emit(*f);
         return;
       }
       const auto it = std::find(names_.begin(), names_.end(), name);
@@ -172,7 +188,7 @@ class FormulaParser {
       emit(Formula::Op::name, index);
       return;
     }
-    fail(at, "expected a number, a name, '(' or sqrt");
+    fail(at, "expected a number, a name, '(' or a function (sqrt, cos, sin, acos, asin, atan, exp, log)");
   }
   Rational number() {
     DecimalScan d = scan_decimal(text_, pos_);

@@ -61,7 +61,7 @@ class Reader {
     } catch (const toml::parse_error& e) {
       fail(at(e.source()), std::string(e.description()));
     }
-    only_keys(root, {"format", "name", "description", "symbols", "derivatives", "values", "hamiltonian", "gauges", "plan",
+    only_keys(root, {"format", "name", "description", "symbols", "derivatives", "values", "chart", "hamiltonian", "gauges", "plan",
                "latex"},
               "the model");
     const toml::node* format = root.get("format");
@@ -76,6 +76,7 @@ class Reader {
     read_symbols(required_table(root, "symbols", {}));
     read_derivatives(root.get("derivatives"));
     read_values(root.get("values"));
+    read_chart(root.get("chart"));
     read_hamiltonian(required_table(root, "hamiltonian", {}));
     read_gauges(root.get("gauges"));
     read_plan(root.get("plan"));
@@ -463,6 +464,59 @@ class Reader {
         fail(at(t.source()), "[values] has no value for the state function '" + problem_.state_functions[i] +
                                  "': give all of them or none");
       problem_.state_values.push_back(std::move(*values[i]));
+    }
+  }
+
+  // [chart]: Newton's coordinates for the mean state, each in place of a momentum, with its
+  // value at a state (in the symbols) and the momentum back (in the other momenta, the
+  // parameters and the chart's coordinates).
+  void read_chart(const toml::node* node) {
+    if (!node) return;
+    const toml::table& t = table_of(*node, "[chart]");
+    if (!problem_.state_functions.empty() && problem_.state_values.empty())
+      fail(at(t.source()), "[chart] needs the state functions' [values]");
+    std::vector<std::string> chart_names;
+    for (auto&& [k, v] : t) {
+      const std::string p(k.str());
+      if (role_of(p) != Role::momentum)
+        fail(at(k.source()), "'" + p + "' is not a momentum: a [chart] coordinate stands in for a momentum");
+      const toml::table& entry = table_of(v, "the chart coordinate for '" + p + "'");
+      only_keys(entry, {"coordinate", "value", "inverse"}, "the chart coordinate for '" + p + "'");
+      const toml::node* name = entry.get("coordinate");
+      if (!name) fail(at(entry.source()), "missing key coordinate = \"...\", the chart coordinate's name");
+      const std::string c = identifier(*name, "a chart coordinate");
+      if (role_of(c) || std::find(chart_names.begin(), chart_names.end(), c) != chart_names.end())
+        fail(at(name->source()), "'" + c + "' is already a name of the model: a chart coordinate needs its own");
+      chart_names.push_back(c);
+      problem_.chart.push_back(ChartCoordinate{p, c, {}, {}});
+    }
+    const std::vector<std::string> names = problem_.chart_names();
+    const std::size_t symbols = problem_.symbols->symbol_count();
+    std::size_t k = 0;
+    for (auto&& [key, v] : t) {
+      ChartCoordinate& c = problem_.chart[k++];
+      const toml::table& entry = *v.as_table();
+      const std::string where = "the chart coordinate '" + c.name + "'";
+      for (const char* formula : {"value", "inverse"})
+        if (!entry.get(formula))
+          fail(at(entry.source()), std::string("missing key ") + formula + " = \"...\" in " + where);
+      const toml::node& value = *entry.get("value");
+      c.value = Formula(string_of(value, "the value of " + where), names, origin_of(value));
+      for (std::size_t u : c.value.uses())
+        if (u >= symbols)
+          fail(origin_position(value), "the value of " + where + " uses '" + names[u] +
+                                           "': it is written in the momenta, the parameters and the state functions");
+      const toml::node& inverse = *entry.get("inverse");
+      c.inverse = Formula(string_of(inverse, "the inverse of " + where), names, origin_of(inverse));
+      for (std::size_t u : c.inverse.uses()) {
+        const std::string& n = names[u];
+        const bool replaced = std::any_of(problem_.chart.begin(), problem_.chart.end(),
+                                          [&](const ChartCoordinate& o) { return o.momentum == n; });
+        if (replaced || role_of(n) == Role::state_function)
+          fail(origin_position(inverse), "the inverse of " + where + " uses '" + n +
+                                             "': it is written in the momenta the chart keeps, the parameters and "
+                                             "the chart's coordinates");
+      }
     }
   }
 

@@ -106,6 +106,12 @@ std::string default_latex_name(const std::string& name) {
   return latex_base(name);
 }
 
+std::vector<std::string> Problem::chart_names() const {
+  std::vector<std::string> names = symbols->symbols();
+  for (const ChartCoordinate& c : chart) names.push_back(c.name);
+  return names;
+}
+
 PhaseSpace Problem::phase_space() const {
   PhaseSpace space(symbols, pairs);
   for (const auto& rule : state_function_rules) space.declare_state_function(rule.symbol, rule.derivatives);

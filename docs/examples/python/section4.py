@@ -42,17 +42,15 @@ def main():
     parser.add_argument("--periods", type=float, default=30)
     parser.add_argument("--samples", type=int, default=3000)
     parser.add_argument("--out", default="section4", help="output directory")
-    parser.add_argument("--tolerance", type=float, default=0.05,
+    parser.add_argument("--tolerance", type=float, default=1e-3,
                         help="the largest difference from deprit compare's errors, relative to them")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
     params, state, period = test1()
     theory = deprit.generate(deprit.models.attitude(), args.order, progress=False)
-    # The mean state from the inverse series: the generic coordinates' Newton iteration does
-    # not converge this close to J = 0 (J = 1e-3 rad; deprit propagate --model fails alike,
-    # the paper's own propagator uses its (ell, mu, nu, I, M, J) chart).
-    propagator = deprit.Propagator(theory, params, state, method="series")
+    # The mean state by Newton's method, in the model's chart (its [chart]: the inclinations).
+    propagator = deprit.Propagator(theory, params, state)
 
     reference_dir = os.path.join(args.out, "compare")
     subprocess.run([args.deprit, "--quiet", "compare", "--case", "test1", "--order", str(args.order),
@@ -75,8 +73,8 @@ def main():
         "L (relative)": (ours["L"] - exact["L"]) / exact["L"],
     }
 
-    # How far the inverse series leave the start from the given state: the Python
-    # propagation may differ from deprit compare's (Newton on the paper's chart) by that much.
+    # How far the propagated start is from the given state (Newton's residual, at rounding):
+    # the Python propagation may differ from deprit compare's by that much more.
     start = dict(zip(propagator.columns, propagator.state(0.0)))
     residual = {"mu (rad)": abs(start["mu"] - state["mu"]), "nu (rad)": abs(start["nu"] - state["nu"]),
                 "M (relative)": abs(start["M"] - state["M"]) / state["M"],

@@ -9,9 +9,11 @@
 //   factor   := ('+' | '-') factor | power
 //   power    := primary ('^' exponent)?
 //   exponent := sign? INTEGER | '(' sign? INTEGER ')'
-//   primary  := NUMBER | NAME | '(' formula ')' | 'sqrt' '(' formula ')'
+//   primary  := NUMBER | NAME | '(' formula ')' | FUNCTION '(' formula ')'
+//   FUNCTION := 'sqrt' | 'cos' | 'sin' | 'acos' | 'asin' | 'atan' | 'exp' | 'log'
 // with NUMBER and NAME as in io/expression.hpp. The numbers are exact rationals, converted
-// once per floating type; the value is computed in that type.
+// once per floating type; the value is computed in that type. The functions are there for
+// values and for Newton's charts (io/model_file.hpp: [values], [chart]), e.g. J = acos(N/M).
 #pragma once
 
 #include <cmath>
@@ -29,7 +31,10 @@ namespace deprit {
 
 class Formula {
  public:
-  enum class Op : unsigned char { number, name, add, subtract, multiply, divide, negate, power, sqrt };
+  enum class Op : unsigned char {
+    number, name, add, subtract, multiply, divide, negate, power,
+    sqrt, cos, sin, acos, asin, atan, exp, log,  // the functions: one argument each
+  };
   struct Step {
     Op op;
     std::size_t index = 0;  // name: into the values; number: into the constants
@@ -45,11 +50,13 @@ class Formula {
   // The names it uses, as indices into `names`, each once, in increasing order.
   const std::vector<std::size_t>& uses() const { return uses_; }
 
-  // The value at `values` (indexed as `names`): NaN for the square root of a negative
-  // number, ±inf or NaN for a division by zero — the caller says which state was bad.
+  // The value at `values` (indexed as `names`): NaN outside a function's real domain (the
+  // square root or the logarithm of a negative number, acos or asin beyond ±1), ±inf or NaN
+  // for a division by zero — the caller says which state was bad.
   template <class T>
   T operator()(std::span<const T> values) const {
-    using std::sqrt;
+    using std::abs, std::acos, std::asin, std::atan, std::cos, std::exp, std::log, std::sin, std::sqrt;
+    const T nan(std::nan(""));
     std::vector<T> stack;
     stack.reserve(depth_);
     for (const Step& s : program_) {
@@ -64,7 +71,28 @@ class Formula {
           stack.back() = -stack.back();
           break;
         case Op::sqrt:
-          stack.back() = stack.back() < T(0) ? T(std::nan("")) : T(sqrt(stack.back()));
+          stack.back() = stack.back() < T(0) ? nan : T(sqrt(stack.back()));
+          break;
+        case Op::cos:
+          stack.back() = cos(stack.back());
+          break;
+        case Op::sin:
+          stack.back() = sin(stack.back());
+          break;
+        case Op::acos:
+          stack.back() = abs(stack.back()) > T(1) ? nan : T(acos(stack.back()));
+          break;
+        case Op::asin:
+          stack.back() = abs(stack.back()) > T(1) ? nan : T(asin(stack.back()));
+          break;
+        case Op::atan:
+          stack.back() = atan(stack.back());
+          break;
+        case Op::exp:
+          stack.back() = exp(stack.back());
+          break;
+        case Op::log:
+          stack.back() = stack.back() < T(0) ? nan : T(log(stack.back()));
           break;
         case Op::power:
           stack.back() = detail::integer_power(stack.back(), s.exponent);

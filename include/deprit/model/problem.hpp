@@ -67,6 +67,16 @@ struct ProblemNotation {
 // "x" → "x", "Jz" → "\mathrm{Jz}".
 std::string default_latex_name(const std::string& name);
 
+// A coordinate of Newton's chart (numerics/problem_coordinates.hpp): while the mean state
+// is solved for, it stands in for a momentum whose difference steps could leave the domain,
+// e.g. the inclination J = acos(N/M) for N near |N| = M.
+struct ChartCoordinate {
+  std::string momentum;  // the momentum it replaces
+  std::string name;      // e.g. "J"
+  Formula value;         // the coordinate at a state, in the symbols (Problem::chart_names)
+  Formula inverse;       // the momentum, in the other momenta, the parameters and the chart's names
+};
+
 struct Problem {
   std::string name;                 // e.g. "duffing"
   std::string description;
@@ -80,6 +90,7 @@ struct Problem {
   // symbols, e.g. cI = L/M, sI = sqrt(1 - cI^2): the engine needs only the derivatives,
   // propagation the values. Empty when the model gives none.
   std::vector<Formula> state_values;
+  std::vector<ChartCoordinate> chart;  // empty: Newton solves for the state's own coordinates
   std::vector<Series> hamiltonian;  // H_0, H_1, … with H = Σ εᵐ/m! H_m
   // True when every H_m beyond the listed ones is zero; false when they are unknown (a
   // truncated expansion), and then a theory of an order above the last listed H_m is refused.
@@ -90,6 +101,10 @@ struct Problem {
   // The model file's text when the problem was read from one (io/model_file.hpp): a theory
   // records it as its "model" property, so that the file it came from travels with it.
   std::string text;
+
+  // The names the chart's formulas are written in: the symbols, in symbol order, then the
+  // chart's coordinates.
+  std::vector<std::string> chart_names() const;
 
   // The phase space: the canonical pairs and the state functions' rules.
   PhaseSpace phase_space() const;

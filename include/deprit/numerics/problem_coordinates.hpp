@@ -4,10 +4,16 @@
 // (io/formula.hpp). A state where a coordinate is not finite, a value is not a real
 // number, or a symbol the theory divides by is zero is refused with a std::domain_error
 // that names it.
+//
+// Newton's chart (numerics/propagator.hpp) is the model's [chart]: each of its coordinates
+// stands in for a momentum, e.g. J = acos(N/M) for N, whose difference steps near |N| = M
+// would leave the domain and whose rounding there resolves J to only ε/sin J.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -71,7 +77,12 @@ class ProblemCoordinates {
     }
     for (const auto& name : problem.parameters)
       if (!given[*symbols_->find_symbol(name)])
-        throw std::invalid_argument("no value for the parameter '" + name + "'" + list("; give ", problem.parameters));
+        throw std::invalid_argument("no value for the parameter '" + name + "'" + list("give ", problem.parameters));
+    for (const ChartCoordinate& c : problem.chart) {
+      const auto k = std::find_if(problem.pairs.begin(), problem.pairs.end(),
+                                  [&](const auto& pair) { return pair.second == c.momentum; });
+      chart_.push_back({static_cast<std::size_t>(k - problem.pairs.begin()), c.name, c.value, c.inverse});
+    }
     for (std::size_t f = 0; f < problem.state_values.size(); ++f)
       state_functions_.emplace_back(*symbols_->find_symbol(problem.state_functions[f]), problem.state_values[f]);
     for (std::size_t i = 0; i < divisors_.size() && i < values_.size(); ++i)
@@ -82,6 +93,41 @@ class ProblemCoordinates {
   std::size_t symbol_count() const { return values_.size(); }
   // The coordinates' names: the angles, then the momenta, in pair order.
   const std::array<std::string, 2 * P>& coordinate_names() const { return coordinate_names_; }
+
+  // Newton's chart: the state with the chart's coordinates in place of their momenta (a
+  // std::domain_error naming the coordinate where its value is not real), and back; the
+  // identity for a model without a [chart].
+  std::array<T, 2 * P> to_chart(const std::array<T, 2 * P>& x) const {
+    std::array<T, 2 * P> u = x;
+    if (chart_.empty()) return u;
+    std::vector<T> s(values_.size());
+    symbols(x, s);
+    for (const ChartEntry& c : chart_) {
+      const T v = c.value(std::span<const T>(s));
+      using std::isfinite;
+      if (!isfinite(v))
+        throw std::domain_error("the chart coordinate " + c.name + " = " + c.value.text() + " is not a real number at this state");
+      u[P + c.pair] = v;
+    }
+    return u;
+  }
+  std::array<T, 2 * P> from_chart(const std::array<T, 2 * P>& u) const {
+    std::array<T, 2 * P> x = u;
+    if (chart_.empty()) return x;
+    // The inverses use the momenta the chart keeps, the parameters and the chart's coordinates.
+    std::vector<T> v(values_);
+    v.resize(values_.size() + chart_.size(), T(0));
+    for (std::size_t k = 0; k < P; ++k) v[momentum_symbol_[k]] = u[P + k];
+    for (std::size_t c = 0; c < chart_.size(); ++c) v[values_.size() + c] = u[P + chart_[c].pair];
+    for (const ChartEntry& c : chart_) x[P + c.pair] = c.inverse(std::span<const T>(v));
+    return x;
+  }
+  // The central difference's step in u_j: ∛ε·max(1, |u_j|), which balances truncation and
+  // rounding for a coordinate of order one.
+  T chart_step(std::size_t j, const std::array<T, 2 * P>& u) const {
+    using std::abs, std::cbrt;
+    return cbrt(std::numeric_limits<T>::epsilon()) * std::max(T(1), T(abs(u[j])));
+  }
 
   void symbols(const std::array<T, 2 * P>& x, std::span<T> out) const {
     using std::isfinite;
@@ -115,6 +161,12 @@ class ProblemCoordinates {
   std::array<std::size_t, P> momentum_symbol_{};
   std::vector<T> values_;  // the parameters' values; the other entries are filled per state
   std::vector<std::pair<std::size_t, Formula>> state_functions_;
+  struct ChartEntry {
+    std::size_t pair;  // the canonical pair whose momentum it replaces
+    std::string name;
+    Formula value, inverse;
+  };
+  std::vector<ChartEntry> chart_;
 };
 
 }  // namespace deprit

@@ -51,6 +51,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <concepts>
 #include <cstddef>
 #include <limits>
@@ -325,6 +326,11 @@ class Propagator {
   // Newton's method on direct(mean) = osculating in the chart's coordinates, with a
   // central-difference Jacobian: the propagator evaluated at the epoch then returns the
   // osculating state to rounding.
+  //
+  // Near the edge of the domain a difference step or a Newton step may leave it: the
+  // difference step is then shortened (down to 8⁻⁸ of it, one-sided if one side stays
+  // outside) and the Newton step halved, so that the iteration stays inside; a chart whose
+  // steps cannot leave the domain (HasNewtonChart) is the better cure.
   State invert_direct(const State& guess) {
     using std::abs;
     constexpr std::size_t n = 2 * P;
@@ -335,28 +341,71 @@ class Propagator {
       for (std::size_t i = 0; i < n; ++i) r[i] -= target[i];
       return r;
     };
-    T scale(0);
-    for (const T& v : target) scale = std::max(scale, T(abs(v)));
-    Chart u = to_chart(guess);
-    for (iterations_ = 0; iterations_ < 30; ++iterations_) {
-      const auto r = residual(u);
+    auto residual_inside = [&](const Chart& u) -> std::optional<Chart> {
+      try {
+        return residual(u);
+      } catch (const std::domain_error&) {
+        return std::nullopt;
+      }
+    };
+    auto size_of = [](const Chart& r) {
       T size(0);
       for (const T& v : r) size = std::max(size, T(abs(v)));
+      return size;
+    };
+    T scale(0);
+    for (const T& v : target) scale = std::max(scale, T(abs(v)));
+    Chart u;
+    try {
+      u = to_chart(guess);
+    } catch (const std::domain_error&) {
+      throw std::domain_error(kLeavesDomain);
+    }
+    Chart r = residual(u);
+    T size = size_of(r);
+    for (iterations_ = 0; iterations_ < 30; ++iterations_) {
       if (size <= 8 * eps * scale) return from_chart(u);
       std::array<std::array<T, n + 1>, n> a;  // [Jacobian | −r]
       for (std::size_t j = 0; j < n; ++j) {
-        const T h = chart_step(j, u);
-        auto up = u, down = u;
-        up[j] += h;
-        down[j] -= h;
-        const auto ru = residual(up), rd = residual(down);
-        for (std::size_t i = 0; i < n; ++i) a[i][j] = (ru[i] - rd[i]) / (2 * h);
+        T h = chart_step(j, u);
+        std::optional<Chart> up, down;
+        for (int shortened = 0;; ++shortened) {
+          Chart u_up = u, u_down = u;
+          u_up[j] += h;
+          u_down[j] -= h;
+          up = residual_inside(u_up);
+          down = residual_inside(u_down);
+          if ((up && down) || shortened == 8) break;
+          h /= 8;
+        }
+        if (!up && !down) throw std::domain_error(kLeavesDomain);
+        for (std::size_t i = 0; i < n; ++i)
+          a[i][j] = up && down ? ((*up)[i] - (*down)[i]) / (2 * h)
+                    : up       ? ((*up)[i] - r[i]) / h
+                               : (r[i] - (*down)[i]) / h;
       }
       for (std::size_t i = 0; i < n; ++i) a[i][n] = -r[i];
-      const auto step = solve(a);
-      for (std::size_t i = 0; i < n; ++i) u[i] += step[i];
+      auto step = solve(a);
+      for (int halved = 0;; ++halved) {
+        Chart next = u;
+        for (std::size_t i = 0; i < n; ++i) next[i] += step[i];
+        if (auto rn = residual_inside(next)) {
+          u = next;
+          r = *rn;
+          size = size_of(r);
+          break;
+        }
+        if (halved == 30) throw std::domain_error(kLeavesDomain);
+        for (T& v : step) v /= 2;
+      }
     }
-    throw std::domain_error("mean elements: Newton's iteration did not converge");
+    throw std::domain_error("mean elements: Newton's iteration did not converge (residual " + short_number(size) +
+                            " after 30 iterations, against " + short_number(8 * eps * scale) + ")");
+  }
+  static std::string short_number(const T& v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2g", static_cast<double>(v));
+    return text;
   }
 
   // Gaussian elimination with partial pivoting on a 2P × 2P system [A | b].

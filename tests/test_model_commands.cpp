@@ -85,6 +85,34 @@ TEST(ModelPropagate, PendulumFollowsAnIntegrationOfHamiltonsEquations) {
   EXPECT_LT(worst, 1e-12);  // 4e-14 when written
 }
 
+// The paper's test1 through the attitude model file: Newton's method in the model's chart
+// (the inclinations, [chart]) reaches the mean state at J = 10⁻³ rad, and the rows are those
+// of the built-in `propagate --case test1`, whose chart is written in C++. The case's set-up
+// (Section 4, docs/units.md): A = 400, C = 600 kg km², a = 13 000 km, GM = 398 600.4415
+// km³/s², M₀ = C·2π/60 s⁻¹, M in units of M₀; I = 70°, J = 10⁻³, ℓ = 1, μ = ν = 0.
+TEST(ModelPropagate, AttitudeModelAtTest1GivesTheBuiltInStates) {
+  const double pi = 3.14159265358979323846, A = 400, C = 600, a = 13000, gm = 398600.4415;
+  const double M0 = C * 2 * pi / 60, n = std::sqrt(gm / (a * a * a));
+  char arguments[1024];
+  std::snprintf(arguments, sizeof arguments,
+                "--state ell=1,mu=0,nu=0,L=%.17g,M=1,N=%.17g --params n=%.17g,kappa=%.17g,a1=%.17g,a3=%.17g "
+                "--t-end %.17g",
+                std::cos(70 * pi / 180), std::cos(1e-3), n, -gm * (C - A) / (2 * a * a * a) / M0, M0 / A, M0 / C,
+                30 * 2 * pi / n);
+  const auto model = run("propagate --model " + kAttitude + " --order 6 --steps 20 " + arguments);
+  const auto builtin = run("propagate --case test1 --order 6 --periods 30 --steps 20");
+  ASSERT_EQ(model.status, 0) << model.output;
+  ASSERT_EQ(builtin.status, 0) << builtin.output;
+  std::string model_header, builtin_header;
+  const auto x = rows_of(model.output, &model_header), y = rows_of(builtin.output, &builtin_header);
+  EXPECT_EQ(model_header, "t,ell,mu,nu,L,M,N");
+  ASSERT_EQ(x.size(), 21u);
+  ASSERT_EQ(y.size(), 21u);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    for (std::size_t i = 0; i < 7; ++i)  // t and the state; the built-in adds lambda
+      EXPECT_NEAR(x[k][i], y[k][i], 1e-12 * std::max(1.0, std::fabs(y[k][i]))) << k << " " << i;
+}
+
 TEST(ModelPropagate, SecularTermsKeepTheMeanAction) {
   const CommandResult r = run("propagate --model " + kDuffing +
                     " --order 6 --state theta=0.3,J=0.05 --params beta=0.1 --t-end 10 --steps 5 --terms secular");

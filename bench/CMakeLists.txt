@@ -35,3 +35,11 @@ target_compile_definitions(bench_propagation PRIVATE
   DEPRIT_ORDER8_JSON="${PROJECT_SOURCE_DIR}/series/order-8/theory.json")
 target_link_libraries(bench_propagation PRIVATE deprit deprit_bench_theory4 deprit_bench_theory8 benchmark::benchmark
   deprit_warnings)
+
+# bench_generic_propagation: in C++, what the Python package runs (python/src/module.cpp), for
+# the ratios python/bench_propagator.py prints; the emitted modules above for context.
+add_executable(bench_generic_propagation bench_generic_propagation.cpp)
+target_compile_definitions(bench_generic_propagation PRIVATE
+  DEPRIT_ATTITUDE_MODEL="${PROJECT_SOURCE_DIR}/models/attitude.toml")
+target_link_libraries(bench_generic_propagation PRIVATE deprit deprit_bench_theory4 deprit_bench_theory8
+  benchmark::benchmark deprit_warnings)

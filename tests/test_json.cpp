@@ -88,6 +88,11 @@ TEST(JsonWrite, ExactOutputWithCirclePairsEscapesAndNoAngles) {
   EXPECT_EQ(write_series_json(doc), expected);
 }
 
+TEST(JsonWrite, QuotedStringsEscapeWhatJsonRequires) {
+  EXPECT_EQ(json_quoted("n/(a1 M) = 0.2"), "\"n/(a1 M) = 0.2\"");
+  EXPECT_EQ(json_quoted("a \"b\" \\ c\n\t\x01"), "\"a \\\"b\\\" \\\\ c\\n\\t\\u0001\"");
+}
+
 TEST(JsonWrite, ExactOutputOfAnEmptyDocument) {
   SeriesDocument doc{SymbolSet::make({}, {}), {}};
   EXPECT_EQ(write_series_json(doc),

@@ -120,6 +120,45 @@ TEST_F(OutputFile, PastTheFileSizeLimitTheWriteFailsAndTheOldFileStays) {
   EXPECT_EQ(names(dir_), (std::set<std::string>{"a.txt"}));
 }
 
+TEST_F(OutputFile, ASignalRemovesTheOpenTemporariesAndStillEndsTheProcess) {
+  write_file_atomically(dir_ / "a.csv", "old");
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      remove_temporaries_on_signals();
+      AtomicFile a(dir_ / "a.csv"), b(dir_ / "b.csv");
+      a.write("half of it");
+      b.write("half of it");
+      ::kill(::getpid(), signal);
+      ::_exit(0);  // not reached
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << signal;
+    EXPECT_EQ(WTERMSIG(status), signal);
+    EXPECT_EQ(read(dir_ / "a.csv"), "old");
+    EXPECT_EQ(names(dir_), (std::set<std::string>{"a.csv"})) << signal;
+  }
+}
+
+TEST_F(OutputFile, ACommittedFileIsNotRemovedByALaterSignal) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    remove_temporaries_on_signals();
+    write_file_atomically(dir_ / "done.csv", "whole");
+    AtomicFile open(dir_ / "open.csv");
+    ::kill(::getpid(), SIGTERM);
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(read(dir_ / "done.csv"), "whole");
+  EXPECT_EQ(names(dir_), (std::set<std::string>{"done.csv"}));
+}
+
 TEST_F(OutputFile, ADirectoryIsSwappedInWhole) {
   {
     AtomicDirectory d(dir_ / "cpp");

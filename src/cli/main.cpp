@@ -260,6 +260,8 @@ int main(int argc, char** argv) {
   // Past ulimit -f a write must fail with EFBIG, reported like any full disk, instead of
   // the signal killing deprit with the output half-written.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A Ctrl-C or a kill during a long propagate --out leaves no temporary file behind.
+  remove_temporaries_on_signals();
   use_checked_standard_output();
   CLI::App app{"deprit: Deprit's Lie-transform method for the attitude of an oblate satellite under gravity-gradient "
                "torque (San-Juan, Lopez & Lopez 2012)"};

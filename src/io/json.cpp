@@ -806,6 +806,8 @@ void require_utf8(std::string_view name, const char* what) {
 
 }  // namespace
 
+std::string json_quoted(std::string_view s) { return quoted(s); }
+
 ParseError::ParseError(std::string source, std::size_t line, std::size_t column, const std::string& what)
     : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + what),
       source_(std::move(source)),

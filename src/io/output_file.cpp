@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <iterator>
 #include <stdexcept>
 #include <streambuf>
 #include <system_error>
@@ -70,7 +71,58 @@ int inherited_descriptor(const fs::path& path) {
   return -1;
 }
 
+// The temporaries open now, for the handler of remove_temporaries_on_signals: fixed slots,
+// so that the handler touches no heap and takes no lock (unlink(2) is async-signal-safe).
+// A path too long for a slot, or a file beyond the slots, goes unregistered; the next run
+// into its directory still removes it (remove_stale_temporaries).
+struct TemporarySlot {
+  std::atomic<int> state{0};  // kFree, kFilling, kHeld
+  char path[4096];
+};
+constexpr int kFree = 0, kFilling = 1, kHeld = 2;
+static_assert(std::atomic<int>::is_always_lock_free);
+TemporarySlot g_temporaries[16];
+
+int register_temporary(const fs::path& path) {
+  const std::string& p = path.native();
+  if (p.size() >= sizeof(TemporarySlot::path)) return -1;
+  for (int i = 0; i < static_cast<int>(std::size(g_temporaries)); ++i) {
+    int expected = kFree;
+    if (!g_temporaries[i].state.compare_exchange_strong(expected, kFilling)) continue;
+    std::memcpy(g_temporaries[i].path, p.c_str(), p.size() + 1);
+    g_temporaries[i].state.store(kHeld, std::memory_order_release);
+    return i;
+  }
+  return -1;
+}
+void unregister_temporary(int& slot) {
+  if (slot >= 0) g_temporaries[slot].state.store(kFree, std::memory_order_release);
+  slot = -1;
+}
+
+extern "C" void remove_temporaries_and_reraise(int signal) {
+  const int saved = errno;
+  for (TemporarySlot& t : g_temporaries)
+    if (t.state.load(std::memory_order_acquire) == kHeld) ::unlink(t.path);
+  errno = saved;
+  // SA_RESETHAND restored the default action: the process ends by the signal, as the
+  // shell that sent it expects.
+  ::raise(signal);
+}
+
 }  // namespace
+
+void remove_temporaries_on_signals() {
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (::sigaction(signal, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;  // e.g. nohup's SIG_IGN
+    struct sigaction action {};
+    action.sa_handler = remove_temporaries_and_reraise;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    ::sigaction(signal, &action, nullptr);
+  }
+}
 
 void throw_write_error(const fs::path& path, int error) {
   throw std::runtime_error("cannot write " + path.string() + ": " + error_text(error));
@@ -105,6 +157,7 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
     fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd_ < 0 && (errno != EEXIST || attempt > 100)) throw_write_error(target_, errno);
   }
+  slot_ = register_temporary(temporary_);
   // A replaced file keeps its permissions (a private theory stays private).
   if (::stat(target_.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd_, st.st_mode & 07777);
 }
@@ -114,6 +167,7 @@ AtomicFile::~AtomicFile() {
     ::close(fd_);
     if (!temporary_.empty()) ::unlink(temporary_.c_str());
   }
+  unregister_temporary(slot_);
 }
 
 void AtomicFile::flush_buffer() {
@@ -154,6 +208,7 @@ void AtomicFile::commit() {
     ::unlink(temporary_.c_str());
     throw_write_error(target_, e);
   }
+  unregister_temporary(slot_);
   sync_directory(parent_of(target_));
 }
 

@@ -73,6 +73,8 @@ namespace deprit {
 inline constexpr std::size_t kMaxNameLength = 32;
 // [A-Za-z][A-Za-z0-9_]*, at most kMaxNameLength characters.
 bool is_identifier(std::string_view name);
+// A JSON string literal of `s`: quotes, backslashes and control characters escaped.
+std::string json_quoted(std::string_view s);
 
 // A theory file larger than this is refused before it is read (order 8 with its
 // transformations is 7 MB; each order multiplies the size by about 2.3).

@@ -5,8 +5,10 @@
 // either the old file or the new one, never a mixture or a truncated file. A directory (the
 // emitted C++ module) is built in a fresh directory beside its target and swapped in the
 // same way. Every failure is a std::runtime_error "cannot write PATH: <errno text>", and
-// the temporary is removed (only a SIGKILL can leave one behind, named
-// ".NAME.tmp-PID-N" beside the target).
+// the temporary is removed. A SIGINT, SIGTERM or SIGHUP removes the open temporary files
+// too, once remove_temporaries_on_signals() is installed (the command line does); a
+// SIGKILL, or a signal while a directory is written, can leave one behind, named
+// ".NAME.tmp-PID-N" beside the target, which the next run into that directory removes.
 #pragma once
 
 #include <filesystem>
@@ -44,8 +46,14 @@ class AtomicFile {
 
   std::filesystem::path target_, temporary_;
   int fd_ = -1;
+  int slot_ = -1;  // in the registry of remove_temporaries_on_signals
   std::string buffer_;
 };
+
+// For a program (not for a library that shares the process with its host, such as Python,
+// which has its own SIGINT): SIGINT, SIGTERM and SIGHUP, where their action is the default,
+// first remove the AtomicFile temporaries open at that moment, then end the process as before.
+void remove_temporaries_on_signals();
 
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 // The bytes of `source` (pdflatex's PDF, from a scratch directory) to `target`.

@@ -65,9 +65,10 @@ void PaperCommands::mean(const MeanOptions& o, bool quiet) {
   const auto& f = p.frequencies();
   const auto& q = c.parameters;
   if (o.json) {
-    std::cout << "{\"case\": \"" << c.name << "\", \"order\": " << o.order << ", \"gauge\": \"" << o.gauge
-              << "\", \"method\": \"" << o.method << "\", \"gm\": " << number(o.gm) << ", \"spin\": \"" << o.spin
-              << "\",\n \"ell\": " << number(m.ell) << ", \"mu\": " << number(m.mu)
+    // Every string through json_quoted: a warning may quote a user's number or name.
+    std::cout << "{\"case\": " << json_quoted(c.name) << ", \"order\": " << o.order
+              << ", \"gauge\": " << json_quoted(o.gauge) << ", \"method\": " << json_quoted(o.method)
+              << ", \"gm\": " << number(o.gm) << ", \"spin\": " << json_quoted(o.spin) << ",\n \"ell\": " << number(m.ell) << ", \"mu\": " << number(m.mu)
               << ", \"nu\": " << number(m.nu) << ", \"L\": " << number(m.L) << ", \"M\": " << number(m.M)
               << ", \"N\": " << number(m.N) << ",\n \"params\": {\"a1\": " << number(q.a1) << ", \"a3\": " << number(q.a3)
               << ", \"n\": " << number(q.n) << ", \"kappa\": " << number(q.kappa) << "},\n \"frequencies\": {\"n_mu\": "
@@ -75,7 +76,7 @@ void PaperCommands::mean(const MeanOptions& o, bool quiet) {
               << "},\n \"units\": {\"time\": \"s\", \"angles\": \"rad\", \"momentum\": \"initial M = "
               << number(c.angular_momentum) << " kg km^2/s\", \"orbital_period_s\": " << number(c.orbital_period)
               << "},\n \"warnings\": [";
-    for (std::size_t i = 0; i < p.warnings().size(); ++i) std::cout << (i ? ", " : "") << "\"" << p.warnings()[i] << "\"";
+    for (std::size_t i = 0; i < p.warnings().size(); ++i) std::cout << (i ? ", " : "") << json_quoted(p.warnings()[i]);
     std::cout << "]}\n";
     return;
   }

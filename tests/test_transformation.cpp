@@ -88,6 +88,28 @@ TEST(Transformation, DirectAndInverseAgreeWithTheTextbookTriangleAtOrderEleven) 
   for (int n = 1; n <= N; ++n) EXPECT_TRUE(back[static_cast<std::size_t>(n)].is_zero()) << "inverse, order " << n;
 }
 
+TEST(Transformation, TheHookBetweenOrdersSeesEveryOrderAndMayStopTheTriangle) {
+  Space sp;
+  deprit::testing::RandomSeries random(5, sp.s);
+  const std::vector<Series> W = {random(deprit::testing::tiny_series()), random(deprit::testing::tiny_series()),
+                                 random(deprit::testing::tiny_series())};
+  const auto gradients = generator_gradients(W, sp.space);
+  for (const bool direct : {true, false}) {
+    int calls = 0;
+    const Series delta = transformation_delta({Coordinate::angle, 1}, gradients, sp.space, 3, direct, [&] { ++calls; });
+    EXPECT_EQ(calls, 3);
+    EXPECT_TRUE(delta == transformation_delta({Coordinate::angle, 1}, gradients, sp.space, 3, direct));
+    struct Stop {};
+    calls = 0;
+    EXPECT_THROW(transformation_delta({Coordinate::momentum, 0}, gradients, sp.space, 3, direct,
+                                      [&] {
+                                        if (++calls == 2) throw Stop{};
+                                      }),
+                 Stop);
+    EXPECT_EQ(calls, 2);
+  }
+}
+
 TEST(Transformation, RejectsBadArguments) {
   Space sp;
   EXPECT_THROW(direct_transformation({Coordinate::angle, 7}, std::vector<Series>{}, sp.space, 2), std::invalid_argument);

@@ -9,12 +9,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -308,8 +310,22 @@ PyTheory generate(const Model& model, int order, bool transforms, const std::str
         }
       }
     };
+    // Between the orders of the transformation triangles, which run on the pool's threads
+    // too: Python handles signals on its main thread only, so that thread looks, and the
+    // others stop at their next order once it has seen one.
+    std::atomic<bool> interrupted{false};
+    const std::thread::id main_thread = std::this_thread::get_id();
+    const BetweenOrders between_orders = [&] {
+      if (interrupted.load(std::memory_order_relaxed)) throw PythonError{};
+      if (std::this_thread::get_id() != main_thread) return;
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        throw PythonError{};
+      }
+    };
     try {
-      theory.emplace(build_theory(problem, order, report, transforms, gauge));
+      theory.emplace(build_theory(problem, order, report, transforms, gauge, between_orders));
     } catch (const PythonError&) {
       // The exception is raised below, with the GIL held.
     }

@@ -119,6 +119,40 @@ def test_ctrl_c_is_keyboard_interrupt():
     assert deprit.generate(deprit.models.duffing(), 2, progress=False).order == 2
 
 
+def test_ctrl_c_during_the_transformation_equations():
+    # The transformation triangles report no progress: the interrupt is seen between their
+    # orders, not when generate returns. A SIGINT sent to the main thread 0.1 s into them
+    # (order 12: about 2 s on the project's host) must stop them well before they end.
+    import signal
+    import threading
+    import time
+
+    model, order = deprit.models.attitude(), 12
+    marks = []
+
+    def last_report(stage, m, terms, seconds):
+        marks.append(time.perf_counter())
+    deprit.generate(model, order, progress=last_report)
+    full = time.perf_counter() - marks[-1]
+
+    sent = []
+
+    def interrupt_in_transformations(stage, m, terms, seconds):
+        if stage == 2 and m == order:
+            main = threading.main_thread().ident
+
+            def send():
+                sent.append(time.perf_counter())
+                signal.pthread_kill(main, signal.SIGINT)
+            threading.Timer(0.1, send).start()
+    with pytest.raises(KeyboardInterrupt):
+        deprit.generate(model, order, progress=interrupt_in_transformations)
+    stopped = time.perf_counter()
+    assert sent, "the interrupt came before the transformations"
+    assert stopped - sent[0] < 0.5 * full, (stopped - sent[0], full)
+    assert deprit.generate(deprit.models.duffing(), 2, progress=False).order == 2
+
+
 def test_bad_input_raises_value_and_os_errors(tmp_path):
     with pytest.raises(ValueError, match="gauge"):
         deprit.generate(deprit.models.duffing(), 2, gauge="nope", progress=False)

@@ -37,7 +37,8 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
 }
 
 std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
-                                          const PhaseSpace& space, int order) {
+                                          const PhaseSpace& space, int order,
+                                          const BetweenOrders& between_orders) {
   check_order(order);
   Triangle T(space, W, order, coordinate_bracket(xi, space));
   T.extend(Series(space.symbols()));  // ξ itself, never used as a series
@@ -45,12 +46,14 @@ std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vec
   for (int n = 1; n <= order; ++n) {
     T.extend(Series(space.symbols()));
     out.push_back(T.last());
+    if (between_orders) between_orders();
   }
   return out;
 }
 
 std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
-                                           const PhaseSpace& space, int order) {
+                                           const PhaseSpace& space, int order,
+                                           const BetweenOrders& between_orders) {
   check_order(order);
   // G = ξ + Σ εⁿ/n! G_n in the old variables must transform into ξ′ exactly: each unknown
   // input G_n = T[0][n] is chosen to make T[n][0] vanish; it enters the diagonal at row 0.
@@ -62,14 +65,15 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
     const Series G = -T.last();
     T.correct(G, 0);
     out.push_back(G);
+    if (between_orders) between_orders();
   }
   return out;
 }
 
 Series transformation_delta(CanonicalCoordinate xi, const std::vector<Gradient>& W, const PhaseSpace& space, int order,
-                            bool direct) {
-  const auto terms =
-      direct ? direct_transformation(xi, W, space, order) : inverse_transformation(xi, W, space, order);
+                            bool direct, const BetweenOrders& between_orders) {
+  const auto terms = direct ? direct_transformation(xi, W, space, order, between_orders)
+                            : inverse_transformation(xi, W, space, order, between_orders);
   Series delta(space.symbols());
   Rational factorial(1);
   for (std::size_t n = 0; n < terms.size(); ++n) {

@@ -70,7 +70,7 @@ bool is_monomial_free_of_angles(const Series& f) {
 // triangles share only the immutable generator, so they run on all cores; the results are
 // stored in a fixed order, so the output does not depend on the scheduling.
 void add_transformations(int stage, const std::vector<Series>& W, const PhaseSpace& space,
-                         std::vector<std::pair<std::string, Series>>& out) {
+                         const BetweenOrders& between_orders, std::vector<std::pair<std::string, Series>>& out) {
   const SymbolSetPtr& symbols = space.symbols();
   const std::size_t coordinates = 2 * space.pairs().size(), jobs = 2 * coordinates;
   const int order = static_cast<int>(W.size());
@@ -80,7 +80,7 @@ void add_transformations(int stage, const std::vector<Series>& W, const PhaseSpa
     const bool direct = job < coordinates;
     const std::size_t c = job % coordinates, n = space.pairs().size();
     const CanonicalCoordinate xi{c < n ? CanonicalCoordinate::angle : CanonicalCoordinate::momentum, c % n};
-    deltas[job] = transformation_delta(xi, generator, space, order, direct);
+    deltas[job] = transformation_delta(xi, generator, space, order, direct, between_orders);
   });
   for (std::size_t job = 0; job < jobs; ++job) {
     const std::size_t c = job % coordinates, n = space.pairs().size();
@@ -216,7 +216,7 @@ void validate(const Problem& p) {
 }
 
 Theory build_theory(const Problem& problem, int order, const StageProgress& progress, bool transformations,
-                    const std::string& gauge) {
+                    const std::string& gauge, const BetweenOrders& between_orders) {
   validate(problem);
   if (order < 1 || order > kMaxProblemOrder)
     throw std::invalid_argument("the order of the theory must be between 1 and " + std::to_string(kMaxProblemOrder) +
@@ -290,7 +290,7 @@ Theory build_theory(const Problem& problem, int order, const StageProgress& prog
 
   if (transformations)
     for (std::size_t k = 0; k < theory.stages.size(); ++k)
-      add_transformations(static_cast<int>(k) + 1, theory.stages[k].W, space, theory.transformations);
+      add_transformations(static_cast<int>(k) + 1, theory.stages[k].W, space, between_orders, theory.transformations);
 
   Series H(symbols);
   for (std::size_t m = 0; m < theory.H.size(); ++m) H += theory.H[m] / factorial(static_cast<int>(m));

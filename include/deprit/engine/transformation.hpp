@@ -11,6 +11,7 @@
 // itself: the triangle run backwards, each G_n chosen to make the n-th output vanish.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "deprit/kernel/calculus.hpp"
@@ -21,6 +22,10 @@ struct CanonicalCoordinate {
   enum Kind { angle, momentum } kind;
   std::size_t pair;  // index into PhaseSpace::pairs()
 };
+
+// Called after each order of a triangle, on the thread that runs it; it may throw to stop
+// a long computation (an interrupt), and the exception leaves the triangle unfinished.
+using BetweenOrders = std::function<void()>;
 
 // ξ^{(1)} … ξ^{(N)} (at index 0 … N−1).
 std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Series>& W, const PhaseSpace& space,
@@ -33,13 +38,15 @@ std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::ve
 // and safely from several threads): the transformations of all the coordinates share them.
 std::vector<Gradient> generator_gradients(const std::vector<Series>& W, const PhaseSpace& space);
 std::vector<Series> direct_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
-                                          const PhaseSpace& space, int order);
+                                          const PhaseSpace& space, int order,
+                                          const BetweenOrders& between_orders = {});
 std::vector<Series> inverse_transformation(CanonicalCoordinate xi, const std::vector<Gradient>& W,
-                                           const PhaseSpace& space, int order);
+                                           const PhaseSpace& space, int order,
+                                           const BetweenOrders& between_orders = {});
 
 // The difference Δ = Σ_{n=1}^{N} ξ^{(n)}/n! (direct) or Σ G_n/n! (inverse) at ε = 1: what
 // a transformation equation adds to its argument.
 Series transformation_delta(CanonicalCoordinate xi, const std::vector<Gradient>& W, const PhaseSpace& space, int order,
-                            bool direct);
+                            bool direct, const BetweenOrders& between_orders = {});
 
 }  // namespace deprit

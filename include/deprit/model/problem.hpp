@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "deprit/engine/averaging.hpp"
+#include "deprit/engine/transformation.hpp"
 #include "deprit/io/formula.hpp"
 #include "deprit/io/latex.hpp"
 #include "deprit/kernel/calculus.hpp"
@@ -151,8 +152,13 @@ using StageProgress = std::function<void(int stage, int order, std::size_t terms
 // rotates, a driving frequency that is not a monomial (small divisors of several
 // frequencies, which quadrature cannot solve), or a leading term that neither drives nor is
 // inert (engine/averaging.hpp).
+//
+// `between_orders` is called after each order of every transformation triangle, from the
+// threads that run them (engine/transformation.hpp): it may throw to interrupt, and the
+// exception reaches the caller once the triangles running at that moment have stopped.
 Theory build_theory(const Problem& problem, int order, const StageProgress& progress = {},
-                    bool transformations = false, const std::string& gauge = kZeroMeanGauge);
+                    bool transformations = false, const std::string& gauge = kZeroMeanGauge,
+                    const BetweenOrders& between_orders = {});
 
 // The theory's series under their interchange names: H_m, then K<s>_m and W<s>_m stage by
 // stage, n_<angle>, rate_<coordinate>, then the transformations (for the attitude problem

@@ -10,11 +10,20 @@ target_include_directories(deprit_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The library is linked into a shared object.
 set_target_properties(deprit PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Where the package is installed: a path under CMAKE_INSTALL_PREFIX, by default the
-# interpreter's platlib of the posix_prefix scheme (lib/python3.X/site-packages).
+# Where the package is installed, relative to the prefix: the interpreter's own site
+# directory when it lies under CMAKE_INSTALL_PREFIX (Debian's python3 and the default
+# /usr/local: lib/python3.X/dist-packages, which it searches), else the platlib of the
+# posix_prefix scheme (lib/python3.X/site-packages).
 if(NOT DEFINED DEPRIT_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c
-    "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}), '/'))"
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c [=[
+import os, sys, sysconfig
+prefix = os.path.realpath(sys.argv[1])
+site = os.path.realpath(sysconfig.get_path('platlib'))
+if os.path.commonpath([prefix, site]) == prefix and site != prefix:
+    print(os.path.relpath(site, prefix))
+else:
+    print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}), '/'))
+]=] ${CMAKE_INSTALL_PREFIX}
     OUTPUT_VARIABLE default_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(DEPRIT_PYTHON_INSTALL_DIR ${default_dir} CACHE STRING "Where cmake --install puts the Python package (relative to the prefix, or absolute)")
 endif()

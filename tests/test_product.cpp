@@ -443,8 +443,9 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     const std::vector<ProductTerm> fused = {{&f, &g, Rational(3, 2)}, {&g, &f, Rational(-1, 5)}, {&f, &f, K}};
     EXPECT_EQ(sum_of_products(fused), Rational(13, 10) * split + K * (f * f));
     // 128-bit accumulation of numerators beyond 64 bits (a about 2^80 or 2^96, b small or
-    // 2^20): unchecked where the bound allows, checked where it does not (and then, if a sum
-    // overflows, on to 256 bits). 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of
+    // 2^20): unchecked where the bound allows, the sums alone checked where every product
+    // fits in 127 bits but the count of pairs does not bound the sums (a 2^100, b 2^20 or
+    // 2^24), checked where it does not (and then, if a sum overflows, on to 256 bits). 256-bit products of 2 to 4 limbs by 1 or 2 (numerators of
     // a about 2^100, times the factor's 1 to 2^100; of b 1 to 2^60), and one whose bound
     // exceeds 2^255 (checked accumulation, overflowing to 512 bits). Beyond 126-bit numerators
     // (130–250 bits): 384-bit accumulators (bounds of about 290 bits) and 512-bit ones (about
@@ -455,6 +456,8 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
     for (const auto& [sa, sb, factor] : {std::tuple{big(80, 3, 5), Rational(1), Rational(1)},
                                          std::tuple{big(80, 3, 5), big(20, 1, 1), Rational(-7, 3)},
                                          std::tuple{big(96, 3, 5), Rational(1), Rational(1)},
+                                         std::tuple{big(100, 3, 5), big(20, 1, 1), Rational(1)},
+                                         std::tuple{big(100, 3, 5), big(24, -1, 1), Rational(-1, 3)},
                                          std::tuple{big(100, 3, 5), big(30, 1, 1), Rational(1)},
                                          std::tuple{big(100, 3, 5), big(30, 1, 1), big(40, 7, 3)},
                                          std::tuple{big(100, 3, 5), big(60, -1, 1), big(40, 7, 3)},

@@ -435,6 +435,24 @@ struct UncheckedInt128Mac {
   static void add(int128& acc, const int128& x, int sign) { acc = sign > 0 ? acc + x : acc - x; }
 };
 
+// 128-bit products that fit (every |a|·|b| below 2^127) into sums that might not: where
+// the count of pairs leaves the bound above 127 bits only the additions are checked, an add
+// with carry and an overflow flag, instead of a checked 128-bit product (the library call
+// __muloti4) per pair.
+template <class Num>
+struct SumCheckedInt128Mac {
+  using A = int128;
+  using B = Num;
+  static const A& prepare_a(const A& a) { return a; }
+  static const B& prepare_b(const B& b) { return b; }
+  static void mac(int128& acc, const A& a, const B& b) {
+    if (__builtin_add_overflow(acc, a * static_cast<int128>(b), &acc)) throw Overflow{};
+  }
+  static void add(int128& acc, const int128& x, int sign) {
+    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
+  }
+};
+
 // Beyond 256 bits (orders 15–20: numerators of 130–250 bits over the common denominator,
 // pair products of 260–500 bits), 384- or 512-bit two's-complement accumulators (as wide as
 // the sum's bound needs: fewer limbs to add and to move) and numerators of up to 4 limbs held
@@ -1077,9 +1095,13 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     else
       run(CheckedMac<Tier>{});
   } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {
-    // A checked 128-bit product is a library call (__muloti4): by the same bound it is not needed.
-    if (operand_bits(products).pair + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
+    // A checked 128-bit product is a library call (__muloti4): by the same bound it is not
+    // needed, and where only the sums might overflow, only they are checked.
+    const int pair_bits = operand_bits(products).pair;
+    if (pair_bits + bit_length(static_cast<uint128>(pairs)) + 1 <= 127)
       run(UncheckedInt128Mac<Num>{});
+    else if (pair_bits <= 127)
+      run(SumCheckedInt128Mac<Num>{});
     else
       run(CheckedMac<Tier>{});
   } else {

@@ -482,9 +482,9 @@ void add_limbs(Limbs<N>& acc, const std::uint64_t* p, bool subtract) {
   }
 }
 // acc ± a magnitude of n limbs, of which those from N on are zero (it fits): the carry or
-// borrow goes on only as far as it reaches.
+// borrow goes on only as far as it reaches. Inlined, so that a constant n unrolls it.
 template <std::size_t N>
-void add_magnitude(Limbs<N>& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
+[[gnu::always_inline]] inline void add_magnitude(Limbs<N>& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
   n = std::min(n, N);
   unsigned char c = 0;
   std::size_t i = 0;
@@ -582,10 +582,45 @@ struct UncheckedLimbMac {
     return a;
   }
   static B prepare_b(const Big4& y) { return {y.m, significant(y.m), y.negative}; }
+  // One of sixteen unrolled kernels by the operands' significant limbs: the loops of
+  // multiply_limbs over run-time counts cost their branches on every pair (orders 16–20
+  // spend half their time here).
   static void mac(Limbs<N>& acc, const A& a, const B& b) {
-    std::uint64_t p[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-    multiply_limbs(a.m.data(), a.limbs, b.m.data(), b.limbs, p);
-    add_magnitude(acc, p, a.limbs + b.limbs, a.negative != b.negative);
+    const bool subtract = a.negative != b.negative;
+    const std::uint64_t *x = a.m.data(), *y = b.m.data();
+    switch (a.limbs * 5 + b.limbs) {
+      case 6: return mac_fixed<1, 1>(acc, x, y, subtract);
+      case 7: return mac_fixed<1, 2>(acc, x, y, subtract);
+      case 8: return mac_fixed<1, 3>(acc, x, y, subtract);
+      case 9: return mac_fixed<1, 4>(acc, x, y, subtract);
+      case 11: return mac_fixed<2, 1>(acc, x, y, subtract);
+      case 12: return mac_fixed<2, 2>(acc, x, y, subtract);
+      case 13: return mac_fixed<2, 3>(acc, x, y, subtract);
+      case 14: return mac_fixed<2, 4>(acc, x, y, subtract);
+      case 16: return mac_fixed<3, 1>(acc, x, y, subtract);
+      case 17: return mac_fixed<3, 2>(acc, x, y, subtract);
+      case 18: return mac_fixed<3, 3>(acc, x, y, subtract);
+      case 19: return mac_fixed<3, 4>(acc, x, y, subtract);
+      case 21: return mac_fixed<4, 1>(acc, x, y, subtract);
+      case 22: return mac_fixed<4, 2>(acc, x, y, subtract);
+      case 23: return mac_fixed<4, 3>(acc, x, y, subtract);
+      case 24: return mac_fixed<4, 4>(acc, x, y, subtract);
+      default: return;  // a zero operand: nothing to add
+    }
+  }
+  template <std::size_t XL, std::size_t YL>
+  static void mac_fixed(Limbs<N>& acc, const std::uint64_t* x, const std::uint64_t* y, bool subtract) {
+    std::uint64_t p[XL + YL] = {};
+    for (std::size_t j = 0; j < YL; ++j) {
+      std::uint64_t carry = 0;
+      for (std::size_t i = 0; i < XL; ++i) {
+        const uint128 t = static_cast<uint128>(x[i]) * y[j] + p[i + j] + carry;
+        p[i + j] = static_cast<std::uint64_t>(t);
+        carry = static_cast<std::uint64_t>(t >> 64);
+      }
+      p[XL + j] = carry;
+    }
+    add_magnitude(acc, p, XL + YL, subtract);
   }
   // acc ± x for a partial sum x of the bound: |x| < 2^(64 limbs − 1), so its limbs from
   // `limbs` on are its sign extension, and past them only a carry or borrow moves on.

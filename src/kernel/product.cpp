@@ -955,6 +955,7 @@ class Rows {
   }
   std::size_t width() const { return width_; }
   std::size_t size() const { return keys_.size(); }
+  std::size_t bytes() const { return cells_.size() * sizeof(Acc); }
   std::uint32_t index(const Key& outer) { return index(outer, KeyHash{}(outer)); }
   std::uint32_t index(const Key& outer, std::size_t hash) {
     std::uint32_t& r = index_.find_or_insert(outer, hash);
@@ -1084,6 +1085,24 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
             }
             of_group[B.groups()] = static_cast<std::uint32_t>(targets.size());
             for (auto& t : targets) t.row = out.index(t.key, t.hash);
+            // The rows a group product is added to are scattered over a table of up to
+            // hundreds of MB (orders 16–20), and their loads were the largest stall there:
+            // each target's cells are fetched two targets ahead, once the table is larger
+            // than a core's L2 (below, the prefetches cost more than they save).
+            std::size_t ahead = 0, ahead_group = 0;
+            const bool far = out.bytes() > (std::size_t(1) << 20);
+            auto fetch_ahead = [&](std::size_t until) {
+              if (!far) return;
+              for (; ahead < std::min(until, targets.size()); ++ahead) {
+                while (of_group[ahead_group + 1] <= ahead) ++ahead_group;
+                const std::size_t cells = static_cast<std::size_t>(A.hi[g] - A.lo[g] + B.hi[ahead_group] -
+                                                                   B.lo[ahead_group]) + 1;
+                const char* first = reinterpret_cast<const char*>(out.at(targets[ahead].row) + base +
+                                                                  static_cast<std::size_t>(A.lo[g] + B.lo[ahead_group]));
+                for (std::size_t byte = 0; byte < cells * sizeof(Acc); byte += 64) __builtin_prefetch(first + byte, 1);
+              }
+            };
+            fetch_ahead(2);
             // The product of two groups is a polynomial in the inner symbol that goes, with a
             // sign, to the rows of both arguments of the product formulas (sum and
             // difference): it is multiplied once and added twice.
@@ -1098,6 +1117,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
                 for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
               }
               for (std::size_t t = of_group[h]; t < of_group[h + 1]; ++t) {
+                fetch_ahead(t + 3);
                 Acc* row = out.at(targets[t].row) + base + static_cast<std::size_t>(a_lo + b_lo);
                 for (std::size_t e = 0; e < w; ++e) mac.add(row[e], product[e], targets[t].sign);
               }

@@ -33,6 +33,10 @@ import numpy as np
 sys.path = [p for p in sys.path if os.path.abspath(p or ".") != os.path.dirname(os.path.abspath(__file__))]
 import deprit  # noqa: E402
 
+# test1's parameters, osculating state and period, as the Section 4 example defines them.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "examples", "python"))
+from section4 import test1  # noqa: E402
+
 CASES = [
     ("duffing", 8, {"beta": 0.1}, {"theta": 0.3, "J": 0.05}),
     ("pendulum", 12, {}, {"theta": 1.0, "J": 0.08}),
@@ -69,17 +73,6 @@ def timings(f, repeat, clocks=None):
         if clocks is not None:
             clocks.append(time.process_time() - c0)
     return times
-
-
-def test1(gm=398600.4415):
-    """test1's parameters, osculating state and orbital period (docs/examples/python/section4.py)."""
-    A, C, a = 400.0, 600.0, 13000.0            # kg km^2, kg km^2, km
-    M0 = C * (2 * math.pi / 60)                # 1 rotation per minute about the axis
-    n = math.sqrt(gm / (a * a * a))
-    params = {"n": n, "kappa": -gm * (C - A) / (2 * a * a * a) / M0, "a1": M0 / A, "a3": M0 / C}
-    state = {"ell": 1.0, "mu": 0.0, "nu": 0.0, "L": math.cos(70 * math.pi / 180), "M": 1.0,
-             "N": math.cos(1e-3)}
-    return params, state, 2 * math.pi / n
 
 
 def series_values(params, state):

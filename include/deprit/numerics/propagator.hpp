@@ -328,8 +328,8 @@ class Propagator {
   // osculating state to rounding.
   //
   // Near the edge of the domain a difference step or a Newton step may leave it: the
-  // difference step is then shortened (down to 8⁻⁸ of it, one-sided if one side stays
-  // outside) and the Newton step halved, so that the iteration stays inside; a chart whose
+  // difference step is then shortened (down to 8⁻⁸ of it; one-sided where no central one
+  // fits) and the Newton step halved, so that the iteration stays inside; a chart whose
   // steps cannot leave the domain (HasNewtonChart) is the better cure.
   State invert_direct(const State& guess) {
     using std::abs;
@@ -368,21 +368,30 @@ class Propagator {
       std::array<std::array<T, n + 1>, n> a;  // [Jacobian | −r]
       for (std::size_t j = 0; j < n; ++j) {
         T h = chart_step(j, u);
-        std::optional<Chart> up, down;
+        std::optional<Chart> up, down, one_side;  // one_side: the first step with one side inside
+        T one_side_h(0);
         for (int shortened = 0;; ++shortened) {
           Chart u_up = u, u_down = u;
           u_up[j] += h;
           u_down[j] -= h;
           up = residual_inside(u_up);
           down = residual_inside(u_down);
-          if ((up && down) || shortened == 8) break;
+          if (up && down) break;
+          if (!one_side && (up || down)) {
+            one_side = up ? up : down;
+            one_side_h = up ? h : -h;
+          }
+          if (shortened == 8) break;
           h /= 8;
         }
-        if (!up && !down) throw std::domain_error(kLeavesDomain);
-        for (std::size_t i = 0; i < n; ++i)
-          a[i][j] = up && down ? ((*up)[i] - (*down)[i]) / (2 * h)
-                    : up       ? ((*up)[i] - r[i]) / h
-                               : (r[i] - (*down)[i]) / h;
+        if (up && down) {
+          for (std::size_t i = 0; i < n; ++i) a[i][j] = ((*up)[i] - (*down)[i]) / (2 * h);
+        } else {
+          // One-sided at the longest step that had a side inside: a shorter one would
+          // difference rounding errors.
+          if (!one_side) throw std::domain_error(kLeavesDomain);
+          for (std::size_t i = 0; i < n; ++i) a[i][j] = ((*one_side)[i] - r[i]) / one_side_h;
+        }
       }
       for (std::size_t i = 0; i < n; ++i) a[i][n] = -r[i];
       auto step = solve(a);

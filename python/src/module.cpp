@@ -283,9 +283,10 @@ std::unique_ptr<AnyPropagator> make_propagator(const PyTheory& theory,
     throw std::invalid_argument("the theory has no \"model\" property: regenerate it with deprit generate --model FILE");
   std::unique_ptr<AnyPropagator> out;
   const std::size_t pairs = theory.problem->pairs.size();
-  ((pairs == P + 1 ? (out = std::make_unique<PairsPropagator<P + 1>>(theory, params, state, series_method), true)
-                   : false) ||
-   ...);
+  static_cast<void>(
+      ((pairs == P + 1 ? (out = std::make_unique<PairsPropagator<P + 1>>(theory, params, state, series_method), true)
+                       : false) ||
+       ...));
   if (!out)
     throw std::invalid_argument("the model '" + theory.problem->name + "' has " + std::to_string(pairs) +
                                 " canonical pairs; deprit propagates at most " + std::to_string(kMaxAngles));

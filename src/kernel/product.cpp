@@ -608,6 +608,35 @@ struct UncheckedLimbMac {
       default: return;  // a zero operand: nothing to add
     }
   }
+  // acc[exponent[j] − lo] += a·b[j] along one entry of a's group against b's group: a's
+  // limbs chosen once for the run, b's per pair among four kernels.
+  static void mac_run(Limbs<N>* acc, const A& a, const B* b, const int* exponent, std::size_t begin, std::size_t end,
+                      int lo) {
+    switch (a.limbs) {
+      case 1: return mac_run_fixed<1>(acc, a, b, exponent, begin, end, lo);
+      case 2: return mac_run_fixed<2>(acc, a, b, exponent, begin, end, lo);
+      case 3: return mac_run_fixed<3>(acc, a, b, exponent, begin, end, lo);
+      case 4: return mac_run_fixed<4>(acc, a, b, exponent, begin, end, lo);
+      default: return;  // a zero operand
+    }
+  }
+  template <std::size_t XL>
+  static void mac_run_fixed(Limbs<N>* acc, const A& a, const B* b, const int* exponent, std::size_t begin,
+                            std::size_t end, int lo) {
+    const std::uint64_t* x = a.m.data();
+    for (std::size_t j = begin; j < end; ++j) {
+      Limbs<N>& cell = acc[exponent[j] - lo];
+      const bool subtract = a.negative != b[j].negative;
+      const std::uint64_t* y = b[j].m.data();
+      switch (b[j].limbs) {
+        case 1: mac_fixed<XL, 1>(cell, x, y, subtract); break;
+        case 2: mac_fixed<XL, 2>(cell, x, y, subtract); break;
+        case 3: mac_fixed<XL, 3>(cell, x, y, subtract); break;
+        case 4: mac_fixed<XL, 4>(cell, x, y, subtract); break;
+        default: break;
+      }
+    }
+  }
   template <std::size_t XL, std::size_t YL>
   static void mac_fixed(Limbs<N>& acc, const std::uint64_t* x, const std::uint64_t* y, bool subtract) {
     std::uint64_t p[XL + YL] = {};
@@ -1114,7 +1143,10 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
               for (std::size_t i = A.begin[g]; i < A.begin[g + 1]; ++i) {
                 Acc* r = product.data() + (A.exponent[i] - a_lo);
                 const auto& x = ca[i - A.begin[g]];
-                for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
+                if constexpr (requires { Mac::mac_run(r, x, nb.data(), B.exponent.data(), 0, 0, 0); })
+                  Mac::mac_run(r, x, nb.data(), B.exponent.data(), B.begin[h], B.begin[h + 1], b_lo);
+                else
+                  for (std::size_t j = B.begin[h]; j < B.begin[h + 1]; ++j) Mac::mac(r[B.exponent[j] - b_lo], x, nb[j]);
               }
               for (std::size_t t = of_group[h]; t < of_group[h + 1]; ++t) {
                 fetch_ahead(t + 3);

@@ -504,8 +504,10 @@ template <std::size_t N>
     for (; c != 0 && i < N; ++i) c = acc.w[i]-- == 0;
   }
 }
-// |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs.
-void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t* y, std::size_t ny, std::uint64_t* r) {
+// |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs. Inlined, so that
+// constant counts unroll it (UncheckedLimbMac's kernels).
+[[gnu::always_inline]] inline void multiply_limbs(const std::uint64_t* x, std::size_t nx, const std::uint64_t* y,
+                                                  std::size_t ny, std::uint64_t* r) {
   for (std::size_t j = 0; j < ny; ++j) {
     std::uint64_t carry = 0;
     for (std::size_t i = 0; i < nx; ++i) {
@@ -640,15 +642,7 @@ struct UncheckedLimbMac {
   template <std::size_t XL, std::size_t YL>
   static void mac_fixed(Limbs<N>& acc, const std::uint64_t* x, const std::uint64_t* y, bool subtract) {
     std::uint64_t p[XL + YL] = {};
-    for (std::size_t j = 0; j < YL; ++j) {
-      std::uint64_t carry = 0;
-      for (std::size_t i = 0; i < XL; ++i) {
-        const uint128 t = static_cast<uint128>(x[i]) * y[j] + p[i + j] + carry;
-        p[i + j] = static_cast<std::uint64_t>(t);
-        carry = static_cast<std::uint64_t>(t >> 64);
-      }
-      p[XL + j] = carry;
-    }
+    multiply_limbs(x, XL, y, YL, p);
     add_magnitude(acc, p, XL + YL, subtract);
   }
   // acc ± x for a partial sum x of the bound: |x| < 2^(64 limbs − 1), so its limbs from

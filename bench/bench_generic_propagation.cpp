@@ -143,19 +143,11 @@ void generic_states(const Generic& p, const std::vector<double>& times, double* 
   }
 }
 
-// evaluate_at's loop, after its NumPy broadcast: the series' values at every point.
+// evaluate_at after its NumPy broadcast: the kernel's evaluate_columns, which the binding calls.
 void evaluate_columns(const Series& f, const std::vector<std::vector<double>>& columns, double* result) {
-  const auto& syms = *f.symbols();
   std::vector<const double*> inputs;
   for (const auto& c : columns) inputs.push_back(c.data());
-  const SeriesEvaluator<double> evaluator({&f});
-  const std::size_t ns = syms.symbol_count(), na = syms.angle_count();
-  std::vector<double> s(ns), a(na);
-  for (std::size_t k = 0; k < kPoints; ++k) {
-    for (std::size_t i = 0; i < ns; ++i) s[i] = inputs[i][k];
-    for (std::size_t j = 0; j < na; ++j) a[j] = inputs[ns + j][k];
-    result[k] = evaluator(s, a)[0];
-  }
+  deprit::evaluate_columns(f, inputs, kPoints, result);
 }
 
 void per_state(benchmark::State& state) {

@@ -120,6 +120,27 @@ TEST_F(EvaluateTest, FloatingTypesAgree) {
   }
 }
 
+TEST_F(EvaluateTest, ColumnsGiveTheValuesPointByPoint) {
+  RandomSeries gen(77);
+  const Series f = gen();
+  std::vector<Point> points;
+  for (int k = 0; k < 20; ++k) points.push_back(random_point(gen));
+  const std::size_t ns = S->symbol_count(), na = S->angle_count();
+  std::vector<std::vector<double>> columns(ns + na);
+  for (const Point& p : points) {
+    for (std::size_t i = 0; i < ns; ++i) columns[i].push_back(p.symbols[i]);
+    for (std::size_t j = 0; j < na; ++j) columns[ns + j].push_back(p.angles[j]);
+  }
+  std::vector<const double*> inputs;
+  for (const auto& c : columns) inputs.push_back(c.data());
+  std::vector<double> result(points.size());
+  evaluate_columns(f, inputs, points.size(), result.data());
+  for (std::size_t k = 0; k < points.size(); ++k)
+    EXPECT_NEAR(result[k], evaluate_at(f, points[k]), 1e-13 * magnitude(f, points[k])) << k;
+  inputs.pop_back();
+  EXPECT_THROW(evaluate_columns(f, inputs, points.size(), result.data()), std::invalid_argument);
+}
+
 TEST_F(EvaluateTest, BigCoefficientsWithinDoubleRange) {
   const Rational q(mpq_class((mpz_class(1) << 100) + 1, mpz_class(3)));
   const std::vector<double> th = {0, 0, 0};

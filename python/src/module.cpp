@@ -188,14 +188,7 @@ py::object evaluate_at(const PySeries& f, const py::dict& values) {
   for (const auto& c : columns) inputs.push_back(c.data());
   {
     py::gil_scoped_release release;
-    const SeriesEvaluator<double> evaluator({&f.series});
-    const std::size_t ns = syms.symbol_count(), na = syms.angle_count();
-    std::vector<double> s(ns), a(na);
-    for (std::size_t k = 0; k < count; ++k) {
-      for (std::size_t i = 0; i < ns; ++i) s[i] = inputs[i][k];
-      for (std::size_t j = 0; j < na; ++j) a[j] = inputs[ns + j][k];
-      result[k] = evaluator(s, a)[0];
-    }
+    evaluate_columns(f.series, inputs, count, result);
   }
   if (all_scalar) return py::float_(result[0]);
   return out;

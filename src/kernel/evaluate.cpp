@@ -62,4 +62,18 @@ Rational evaluate_exact(const Series& f, std::span<const Rational> symbol_values
   return total;
 }
 
+void evaluate_columns(const Series& f, std::span<const double* const> columns, std::size_t count, double* result) {
+  const std::size_t ns = f.symbols()->symbol_count(), na = f.symbols()->angle_count();
+  if (columns.size() != ns + na)
+    throw std::invalid_argument("evaluate_columns: " + std::to_string(columns.size()) + " columns for " +
+                                std::to_string(ns) + " symbols and " + std::to_string(na) + " angles");
+  const SeriesEvaluator<double> evaluator({&f});
+  std::vector<double> s(ns), a(na);
+  for (std::size_t k = 0; k < count; ++k) {
+    for (std::size_t i = 0; i < ns; ++i) s[i] = columns[i][k];
+    for (std::size_t j = 0; j < na; ++j) a[j] = columns[ns + j][k];
+    result[k] = evaluator(s, a)[0];
+  }
+}
+
 }  // namespace deprit

@@ -448,9 +448,7 @@ struct SumCheckedInt128Mac {
   static void mac(int128& acc, const A& a, const B& b) {
     if (__builtin_add_overflow(acc, a * static_cast<int128>(b), &acc)) throw Overflow{};
   }
-  static void add(int128& acc, const int128& x, int sign) {
-    if (sign > 0 ? __builtin_add_overflow(acc, x, &acc) : __builtin_sub_overflow(acc, x, &acc)) throw Overflow{};
-  }
+  static void add(int128& acc, const int128& x, int sign) { CheckedIntegerTier<Num, int128>::add(acc, x, sign); }
 };
 
 // Beyond 256 bits (orders 15–20: numerators of 130–250 bits over the common denominator,

@@ -219,4 +219,10 @@ struct RationalAngle {
 Rational evaluate_exact(const Series& f, std::span<const Rational> symbol_values,
                         std::span<const RationalAngle> angle_values);
 
+// f at `count` points given column by column: columns[i][k] is the k-th value of symbol i,
+// then of angle i − symbol_count; result[k] receives f there (the array evaluation of the
+// Python Series.__call__, and its benchmark). std::invalid_argument for another number of
+// columns.
+void evaluate_columns(const Series& f, std::span<const double* const> columns, std::size_t count, double* result);
+
 }  // namespace deprit

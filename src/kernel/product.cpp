@@ -15,6 +15,9 @@
 // overflow check fires or the numerators are too wide, and in GMP integers (mpz_addmul)
 // beyond.
 #include <algorithm>
+#if defined(__x86_64__)
+#include <x86intrin.h>
+#endif
 #include <array>
 #include <memory>
 #include <numeric>
@@ -243,6 +246,31 @@ struct Limbs {
 };
 using Wide = Limbs<4>;
 
+// x + y + carry, the carry out in `carry`: the add-with-carry instruction where there is
+// one (GCC 12 compiles the 128-bit form of a carry chain to spills and a loop).
+[[gnu::always_inline]] inline std::uint64_t add_with_carry(std::uint64_t x, std::uint64_t y, unsigned char& carry) {
+#if defined(__x86_64__)
+  unsigned long long r;
+  carry = _addcarry_u64(carry, x, y, &r);
+  return r;
+#else
+  const uint128 t = static_cast<uint128>(x) + y + carry;
+  carry = static_cast<unsigned char>(t >> 64);
+  return static_cast<std::uint64_t>(t);
+#endif
+}
+// acc + p or acc − p, for p a magnitude of n limbs that fits or (n = N) a two's-complement
+// value, without a branch on the sign (as unpredictable as the terms' signs) or on how far a
+// carry goes: −p is ~p + 1, its limbs past n all ones, so both are one carry chain over the
+// accumulator's limbs. (Overflow past 2^(64N) is not checked: for sums under a bound.)
+template <std::size_t N, std::size_t n>
+[[gnu::always_inline]] inline void add_or_subtract(Limbs<N>& acc, const std::uint64_t* p, bool subtract) {
+  const std::uint64_t flip = std::uint64_t{0} - static_cast<std::uint64_t>(subtract);
+  unsigned char c = static_cast<unsigned char>(subtract);
+#pragma GCC unroll 8
+  for (std::size_t i = 0; i < N; ++i) acc.w[i] = add_with_carry(acc.w[i], (i < n ? p[i] : 0) ^ flip, c);
+}
+
 template <std::size_t N>
 Limbs<N> negate(const Limbs<N>& a) {
   Limbs<N> r;
@@ -400,28 +428,9 @@ struct UncheckedWideMac {
       }
       if (XL + j < 4) p[XL + j] = carry;
     }
-    add_limbs(acc, p, a.negative != b.negative);
+    add_or_subtract<4, 4>(acc, p, a.negative != b.negative);
   }
-  static void add(Wide& acc, const Wide& x, int sign) { add_limbs(acc, x.w.data(), sign < 0); }
-
- private:
-  static void add_limbs(Wide& acc, const std::uint64_t* p, bool subtract) {
-    if (subtract) {
-      unsigned char borrow = 0;
-      for (std::size_t i = 0; i < 4; ++i) {
-        const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - borrow;
-        acc.w[i] = static_cast<std::uint64_t>(t);
-        borrow = static_cast<unsigned char>((t >> 64) != 0);
-      }
-    } else {
-      unsigned char carry = 0;
-      for (std::size_t i = 0; i < 4; ++i) {
-        const uint128 t = static_cast<uint128>(acc.w[i]) + p[i] + carry;
-        acc.w[i] = static_cast<std::uint64_t>(t);
-        carry = static_cast<unsigned char>(t >> 64);
-      }
-    }
-  }
+  static void add(Wide& acc, const Wide& x, int sign) { add_or_subtract<4, 4>(acc, x.w.data(), sign < 0); }
 };
 
 // 128-bit accumulation for sums known not to overflow (see accumulate_grouped).
@@ -477,29 +486,6 @@ void add_limbs(Limbs<N>& acc, const std::uint64_t* p, bool subtract) {
     const uint128 t = subtract ? static_cast<uint128>(acc.w[i]) - p[i] - c : static_cast<uint128>(acc.w[i]) + p[i] + c;
     acc.w[i] = static_cast<std::uint64_t>(t);
     c = static_cast<unsigned char>((t >> 64) != 0);
-  }
-}
-// acc ± a magnitude of n limbs, of which those from N on are zero (it fits): the carry or
-// borrow goes on only as far as it reaches. Inlined, so that a constant n unrolls it.
-template <std::size_t N>
-[[gnu::always_inline]] inline void add_magnitude(Limbs<N>& acc, const std::uint64_t* p, std::size_t n, bool subtract) {
-  n = std::min(n, N);
-  unsigned char c = 0;
-  std::size_t i = 0;
-  if (!subtract) {
-    for (; i < n; ++i) {
-      const uint128 t = static_cast<uint128>(acc.w[i]) + p[i] + c;
-      acc.w[i] = static_cast<std::uint64_t>(t);
-      c = static_cast<unsigned char>(t >> 64);
-    }
-    for (; c != 0 && i < N; ++i) c = ++acc.w[i] == 0;
-  } else {
-    for (; i < n; ++i) {
-      const uint128 t = static_cast<uint128>(acc.w[i]) - p[i] - c;
-      acc.w[i] = static_cast<std::uint64_t>(t);
-      c = static_cast<unsigned char>((t >> 64) != 0);
-    }
-    for (; c != 0 && i < N; ++i) c = acc.w[i]-- == 0;
   }
 }
 // |x| (nx limbs) times |y| (ny limbs) into r, zeroed, of nx + ny limbs. Inlined, so that
@@ -641,39 +627,9 @@ struct UncheckedLimbMac {
   static void mac_fixed(Limbs<N>& acc, const std::uint64_t* x, const std::uint64_t* y, bool subtract) {
     std::uint64_t p[XL + YL] = {};
     multiply_limbs(x, XL, y, YL, p);
-    add_magnitude(acc, p, XL + YL, subtract);
+    add_or_subtract<N, XL + YL>(acc, p, subtract);
   }
-  // acc ± x for a partial sum x of the bound: |x| < 2^(64 limbs − 1), so its limbs from
-  // `limbs` on are its sign extension, and past them only a carry or borrow moves on.
-  void add(Limbs<N>& acc, const Limbs<N>& x, int sign) const {
-    const bool negative = x.negative();
-    unsigned char c = 0;
-    std::size_t i = 0;
-    if (sign > 0) {
-      for (; i < limbs; ++i) {
-        const uint128 t = static_cast<uint128>(acc.w[i]) + x.w[i] + c;
-        acc.w[i] = static_cast<std::uint64_t>(t);
-        c = static_cast<unsigned char>(t >> 64);
-      }
-      if (!negative)  // + 0 + carry
-        for (; c != 0 && i < N; ++i) c = ++acc.w[i] == 0;
-      else if (c == 0)  // + (2^64 − 1) per limb, no carry in: − 1 with a borrow
-        for (; i < N; ++i)
-          if (acc.w[i]-- != 0) break;
-    } else {
-      for (; i < limbs; ++i) {
-        const uint128 t = static_cast<uint128>(acc.w[i]) - x.w[i] - c;
-        acc.w[i] = static_cast<std::uint64_t>(t);
-        c = static_cast<unsigned char>((t >> 64) != 0);
-      }
-      if (!negative)  // − 0 − borrow
-        for (; c != 0 && i < N; ++i) c = acc.w[i]-- == 0;
-      else if (c == 0)  // − (2^64 − 1) per limb, no borrow in: + 1 with a carry
-        for (; i < N; ++i)
-          if (++acc.w[i] != 0) break;
-    }
-  }
-  std::size_t limbs = N;
+  static void add(Limbs<N>& acc, const Limbs<N>& x, int sign) { add_or_subtract<N, N>(acc, x.w.data(), sign < 0); }
 };
 
 // The integer numerators of one operand's terms, shared by the products it enters (the
@@ -1170,7 +1126,7 @@ Rows<typename Tier::Acc> accumulate_grouped(const std::vector<IntegerProduct<Tie
     const auto bits = operand_bits(products);
     const int bound = bits.pair + bit_length(static_cast<uint128>(pairs)) + 1;
     if (bits.a <= 256 && bits.b <= 256 && bound <= static_cast<int>(64 * N) - 1)
-      run(UncheckedLimbMac<N>{std::min(static_cast<std::size_t>(bound / 64 + 1), N)});
+      run(UncheckedLimbMac<N>{});
     else
       run(CheckedMac<Tier>{});
   } else if constexpr (std::is_same_v<Tier, Int128Tier> || std::is_same_v<Tier, Int128WideTier>) {

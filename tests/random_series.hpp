@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -221,5 +222,20 @@ inline Rational evaluate_exact_at(const Series& f, const ExactPoint& p) {
   return evaluate_exact(f, std::span<const Rational>(p.symbols), std::span<const RationalAngle>(p.angles));
 }
 inline double evaluate_at(const Series& f, const Point& p) { return evaluate<double>(f, p.symbols, p.angles); }
+
+// How many times longer the randomized tests run: DEPRIT_TEST_MULTIPLIER (a positive
+// integer; 1 when unset), as FLINT's test multiplier, for long runs of the same tests on new
+// random inputs (`DEPRIT_TEST_MULTIPLIER=50 ctest -R test_product`).
+inline int test_multiplier() {
+  const char* v = std::getenv("DEPRIT_TEST_MULTIPLIER");
+  if (v == nullptr || *v == '\0') return 1;
+  char* end = nullptr;
+  const long m = std::strtol(v, &end, 10);
+  if (*end != '\0' || m < 1 || m > 1000000) {
+    std::fprintf(stderr, "DEPRIT_TEST_MULTIPLIER=%s is not an integer from 1 to 10^6; using 1\n", v);
+    return 1;
+  }
+  return static_cast<int>(m);
+}
 
 }  // namespace deprit::testing

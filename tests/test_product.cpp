@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <gmpxx.h>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -476,6 +478,71 @@ TEST_F(ProductTest, GroupedProductsEqualFlatProducts) {
                   (sa * sb * factor) * split);
       }
     }
+  }
+}
+
+// Every accumulator tier of the product kernel (64-bit, 128-bit unchecked, sums-checked
+// and checked, 256-bit, 384- and 512-bit, GMP; flat and grouped) against GMP, as FLINT tests
+// its fast paths: coefficients of random sizes (numerators of 1 to 8, 40, 64, 100, 126, 200
+// or 300 bits, varying within a series, so the limb kernels' dispatch by significant limbs varies along a group; common
+// denominators of 0 to 80 bits; factors of 0 to 120 bits; random signs), checked by exact
+// evaluation in GMP rationals (a ring homomorphism: value(f·g) = value(f)·value(g)) and
+// against the same sum split into flat pieces. DEPRIT_TEST_MULTIPLIER runs it longer.
+TEST_F(ProductTest, EveryTierAgainstGmpOnRandomSizes) {
+  const int rounds = 10 * test_multiplier();
+  for (int round = 0; round < rounds; ++round) {
+    RandomSeries gen(7100 + static_cast<unsigned>(round));
+    gmp_randclass bits_of(gmp_randinit_default);
+    bits_of.seed(static_cast<unsigned long>(7100 + round));
+    const std::vector<std::string> inner = {"cI", "sJ", "M", "a3", "kappa"};
+    const std::string x = inner[static_cast<std::size_t>(gen.uniform(0, 4))];
+    const int lo = x == "cI" ? 0 : gen.uniform(-4, 0), hi = lo + gen.uniform(3, 7);
+    auto coefficient = [&](int bits, const mpz_class& den) {
+      const int b = gen.uniform(1, bits);
+      mpz_class n = bits_of.get_z_bits(static_cast<unsigned long>(b));
+      if (n == 0) n = 1;
+      if (gen.uniform(0, 1)) n = -n;
+      mpq_class q(n, gen.uniform(0, 2) == 0 ? mpz_class(1) : den);
+      q.canonicalize();
+      return Rational(q);
+    };
+    auto dense = [&](int harmonics) {
+      const int bits = std::vector<int>{8, 40, 64, 100, 126, 200, 300}[static_cast<std::size_t>(gen.uniform(0, 6))];
+      mpz_class den = bits_of.get_z_bits(static_cast<unsigned long>(gen.uniform(0, 1) ? 0 : gen.uniform(1, 80))) + 1;
+      std::vector<TermSpec> terms;
+      const std::vector<std::vector<std::pair<std::string, int>>> outer = {
+          {}, {{"sI", 1}}, {{"n", 1}, {"cJ", 1}}, {{"a1", -2}, {"M", -1}}};
+      for (int a = -harmonics; a <= harmonics; ++a)
+        for (int b = 0; b <= 2; ++b)
+          for (const auto& mono : outer)
+            for (int e = lo; e <= hi; ++e) {
+              if (gen.uniform(0, 4) == 0) continue;
+              auto powers = mono;
+              powers.push_back({x, e});
+              terms.push_back(term(S, coefficient(bits, den), powers, {a, b, 0}, gen.uniform(0, 1) == 1));
+            }
+      return Series(S, terms);
+    };
+    const Series f = dense(gen.uniform(1, 2)), g = dense(1);
+    const mpz_class fden = bits_of.get_z_bits(static_cast<unsigned long>(gen.uniform(0, 40))) + 1;
+    const Rational factor = coefficient(gen.uniform(0, 1) ? 4 : gen.uniform(1, 120), fden);
+    const std::string at = "round " + std::to_string(round) + ", inner " + x + ", " + std::to_string(f.size()) + "×" +
+                           std::to_string(g.size()) + " terms";
+    const std::vector<ProductTerm> one = {{&f, &g, factor}};
+    const Series fg = sum_of_products(one);
+    EXPECT_EQ(normal_form_violation(fg), "") << at;
+    for (int k = 0; k < 2; ++k) {
+      const ExactPoint p = random_exact_point(gen);
+      EXPECT_EQ(evaluate_exact_at(fg, p), factor * evaluate_exact_at(f, p) * evaluate_exact_at(g, p)) << at;
+    }
+    EXPECT_EQ(fg, factor * split_product(f, g, (f.size() * g.size() >> 11) + 1, std::size_t(1) << 12)) << at;
+    // A fused sum whose products differ in size and sign: one bound, one common denominator.
+    const Series h = dense(1);
+    const std::vector<ProductTerm> fused = {{&f, &g, factor}, {&g, &h, -factor}, {&h, &f, Rational(1, 3)}};
+    const Series sum = sum_of_products(fused);
+    const ExactPoint p = random_exact_point(gen);
+    const Rational vf = evaluate_exact_at(f, p), vg = evaluate_exact_at(g, p), vh = evaluate_exact_at(h, p);
+    EXPECT_EQ(evaluate_exact_at(sum, p), factor * vf * vg - factor * vg * vh + Rational(1, 3) * vh * vf) << at;
   }
 }
 

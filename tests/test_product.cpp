@@ -492,14 +492,14 @@ TEST_F(ProductTest, EveryTierAgainstGmpOnRandomSizes) {
   const int rounds = 10 * test_multiplier();
   for (int round = 0; round < rounds; ++round) {
     RandomSeries gen(7100 + static_cast<unsigned>(round));
-    gmp_randclass bits_of(gmp_randinit_default);
-    bits_of.seed(static_cast<unsigned long>(7100 + round));
+    gmp_randclass random_bits(gmp_randinit_default);
+    random_bits.seed(static_cast<unsigned long>(7100 + round));
     const std::vector<std::string> inner = {"cI", "sJ", "M", "a3", "kappa"};
     const std::string x = inner[static_cast<std::size_t>(gen.uniform(0, 4))];
     const int lo = x == "cI" ? 0 : gen.uniform(-4, 0), hi = lo + gen.uniform(3, 7);
     auto coefficient = [&](int bits, const mpz_class& den) {
       const int b = gen.uniform(1, bits);
-      mpz_class n = bits_of.get_z_bits(static_cast<unsigned long>(b));
+      mpz_class n = random_bits.get_z_bits(static_cast<unsigned long>(b));
       if (n == 0) n = 1;
       if (gen.uniform(0, 1)) n = -n;
       mpq_class q(n, gen.uniform(0, 2) == 0 ? mpz_class(1) : den);
@@ -508,7 +508,8 @@ TEST_F(ProductTest, EveryTierAgainstGmpOnRandomSizes) {
     };
     auto dense = [&](int harmonics) {
       const int bits = std::vector<int>{8, 40, 64, 100, 126, 200, 300}[static_cast<std::size_t>(gen.uniform(0, 6))];
-      mpz_class den = bits_of.get_z_bits(static_cast<unsigned long>(gen.uniform(0, 1) ? 0 : gen.uniform(1, 80))) + 1;
+      const int den_bits = gen.uniform(0, 1) ? 0 : gen.uniform(1, 80);
+      const mpz_class den = random_bits.get_z_bits(static_cast<unsigned long>(den_bits)) + 1;
       std::vector<TermSpec> terms;
       const std::vector<std::vector<std::pair<std::string, int>>> outer = {
           {}, {{"sI", 1}}, {{"n", 1}, {"cJ", 1}}, {{"a1", -2}, {"M", -1}}};
@@ -524,7 +525,7 @@ TEST_F(ProductTest, EveryTierAgainstGmpOnRandomSizes) {
       return Series(S, terms);
     };
     const Series f = dense(gen.uniform(1, 2)), g = dense(1);
-    const mpz_class fden = bits_of.get_z_bits(static_cast<unsigned long>(gen.uniform(0, 40))) + 1;
+    const mpz_class fden = random_bits.get_z_bits(static_cast<unsigned long>(gen.uniform(0, 40))) + 1;
     const Rational factor = coefficient(gen.uniform(0, 1) ? 4 : gen.uniform(1, 120), fden);
     const std::string at = "round " + std::to_string(round) + ", inner " + x + ", " + std::to_string(f.size()) + "×" +
                            std::to_string(g.size()) + " terms";

@@ -568,34 +568,10 @@ struct UncheckedLimbMac {
     return a;
   }
   static B prepare_b(const Big4& y) { return {y.m, significant(y.m), y.negative}; }
-  // One of sixteen unrolled kernels by the operands' significant limbs: the loops of
-  // multiply_limbs over run-time counts cost their branches on every pair (orders 16–20
-  // spend half their time here).
-  static void mac(Limbs<N>& acc, const A& a, const B& b) {
-    const bool subtract = a.negative != b.negative;
-    const std::uint64_t *x = a.m.data(), *y = b.m.data();
-    switch (a.limbs * 5 + b.limbs) {
-      case 6: return mac_fixed<1, 1>(acc, x, y, subtract);
-      case 7: return mac_fixed<1, 2>(acc, x, y, subtract);
-      case 8: return mac_fixed<1, 3>(acc, x, y, subtract);
-      case 9: return mac_fixed<1, 4>(acc, x, y, subtract);
-      case 11: return mac_fixed<2, 1>(acc, x, y, subtract);
-      case 12: return mac_fixed<2, 2>(acc, x, y, subtract);
-      case 13: return mac_fixed<2, 3>(acc, x, y, subtract);
-      case 14: return mac_fixed<2, 4>(acc, x, y, subtract);
-      case 16: return mac_fixed<3, 1>(acc, x, y, subtract);
-      case 17: return mac_fixed<3, 2>(acc, x, y, subtract);
-      case 18: return mac_fixed<3, 3>(acc, x, y, subtract);
-      case 19: return mac_fixed<3, 4>(acc, x, y, subtract);
-      case 21: return mac_fixed<4, 1>(acc, x, y, subtract);
-      case 22: return mac_fixed<4, 2>(acc, x, y, subtract);
-      case 23: return mac_fixed<4, 3>(acc, x, y, subtract);
-      case 24: return mac_fixed<4, 4>(acc, x, y, subtract);
-      default: return;  // a zero operand: nothing to add
-    }
-  }
-  // acc[exponent[j] − lo] += a·b[j] along one entry of a's group against b's group: a's
-  // limbs chosen once for the run, b's per pair among four kernels.
+  // acc[exponent[j] − lo] += a·b[j] along one entry of a's group against b's group, by
+  // unrolled kernels for the operands' significant limbs (loops over run-time counts cost
+  // their branches on every pair; orders 16–20 spend half their time here): a's chosen once
+  // for the run, b's per pair among four.
   static void mac_run(Limbs<N>* acc, const A& a, const B* b, const int* exponent, std::size_t begin, std::size_t end,
                       int lo) {
     switch (a.limbs) {

@@ -99,16 +99,18 @@ target_compile_definitions(test_generic_propagator PRIVATE DEPRIT_MODELS_DIR="${
 target_link_libraries(test_generic_propagator PRIVATE deprit GTest::gtest_main deprit_warnings)
 gtest_discover_tests(test_generic_propagator DISCOVERY_TIMEOUT 60)
 
-# The command line: bad input gets exit status 2 and one line naming the problem.
+# The command line: bad input gets exit status 2 and one line naming the problem. Each test
+# writes into a directory of its own: tests run in parallel, and an output directory has one
+# writer at a time (a shared one made them fail by turns with "another deprit is writing").
 function(deprit_cli_error name expect)
   add_test(NAME cli_error_${name}
     COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli> "-DARGS=${ARGN}" "-DEXPECT=${expect}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect_error.cmake)
 endfunction()
-deprit_cli_error(order_zero "order" generate --order 0 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
-deprit_cli_error(order_negative "order" generate --order -3 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
-deprit_cli_error(order_not_integer "order" generate --order 2.5 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
-deprit_cli_error(order_too_high "order" generate --order 31 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
+deprit_cli_error(order_zero "order" generate --order 0 --out ${CMAKE_CURRENT_BINARY_DIR}/bad-order_zero)
+deprit_cli_error(order_negative "order" generate --order -3 --out ${CMAKE_CURRENT_BINARY_DIR}/bad-order_negative)
+deprit_cli_error(order_not_integer "order" generate --order 2.5 --out ${CMAKE_CURRENT_BINARY_DIR}/bad-order_not_integer)
+deprit_cli_error(order_too_high "order" generate --order 31 --out ${CMAKE_CURRENT_BINARY_DIR}/bad-order_too_high)
 deprit_cli_error(unknown_case "case" mean --case test3)
 deprit_cli_error(unknown_gauge "gauge" mean --case test1 --gauge average)
 add_test(NAME cli_generate_gauge_paper COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli>
@@ -144,8 +146,9 @@ add_test(NAME cli_compare_outputs COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FIL
 add_test(NAME cli_compare_orders COMMAND ${CMAKE_COMMAND} -DDEPRIT=$<TARGET_FILE:deprit_cli>
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compare-orders "-DARGS=--case;test2;--orders;2..4;--periods;0.2;--samples;50"
   "-DFILES=orders.csv;orders.txt" -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_outputs.cmake)
-deprit_cli_error(bad_orders "orders" compare --case test1 --orders 5..2 --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
-deprit_cli_error(bad_reference "reference" compare --case test1 --reference single --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
+deprit_cli_error(bad_orders "orders" compare --case test1 --orders 5..2 --out ${CMAKE_CURRENT_BINARY_DIR}/bad-bad_orders)
+deprit_cli_error(bad_reference "reference" compare --case test1 --reference single
+  --out ${CMAKE_CURRENT_BINARY_DIR}/bad-bad_reference)
 # The quad reference, its error bound, and the double integration against it.
 add_test(NAME cli_compare_reference_quad COMMAND deprit_cli --quiet compare --case test1 --order 2 --periods 0.02
   --samples 20 --reference quad --out ${CMAKE_CURRENT_BINARY_DIR}/compare-quad)
@@ -188,14 +191,14 @@ else()
   set_tests_properties(latex_document_compiles PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
 deprit_cli_error(latex_not_a_theory "not a deprit attitude theory" latex --no-pdf
-  --theory ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_theory.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad/x.tex)
+  --theory ${CMAKE_CURRENT_SOURCE_DIR}/data/not_a_theory.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad-latex_not_a_theory/x.tex)
 
 # Output safety, bounded input, names and messages (docs/reliability.md): one test per case
 # of tests/cli_output_safety.sh, with fault injection by /dev/full, ulimit -f and strace.
 set(DEPRIT_SAFETY_CASES
   stdout_full_show stdout_full_hamiltonian stdout_full_mean stdout_full_propagate propagate_out_full
   propagate_out_fsize propagate_out_kill generate_fsize generate_kill generate_cpp_out_foreign latex_fsize
-  one_writer_generate one_writer_compare theory_dev_zero theory_directory theory_too_large times_bad input_checked
+  one_writer_generate one_writer_compare one_writer_bad_arguments theory_dev_zero theory_directory theory_too_large times_bad input_checked
   periods_nan periods_overflow domain latex_injection long_numbers unknown_subcommand)
 foreach(c IN LISTS DEPRIT_SAFETY_CASES)
   add_test(NAME cli_safety_${c} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_safety.sh $<TARGET_FILE:deprit_cli>

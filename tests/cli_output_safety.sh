@@ -176,6 +176,20 @@ one_writer_generate|one_writer_compare)
   [ -z "$(ls -A busy)" ] || fail "the refused run wrote into busy: $(ls -A busy)"
   run 0 "$deprit" --quiet generate --order 1 --no-cpp --out busy
   ;;
+one_writer_bad_arguments)
+  # Bad arguments are reported as themselves even while another run holds the directory.
+  mkdir -p busy
+  flock --no-fork busy sleep 30 &
+  holder=$!
+  trap 'kill $holder 2>/dev/null' EXIT  # a failure must not leave ctest waiting for the holder
+  for _ in $(seq 100); do flock -n busy true || break; sleep 0.1; done
+  run 2 "$deprit" --quiet compare --case test1 --orders 5..2 --out busy
+  expect_message "--orders expects A..B with 1 <= A <= B <= 30, got '5..2'"
+  run 2 "$deprit" --quiet latex --no-pdf --theory "$source/tests/data/not_a_theory.json" --out busy/x.tex
+  expect_message "not a deprit attitude theory"
+  kill $holder
+  wait $holder 2>/dev/null
+  ;;
 # --- 3. Bounded, checked input ---------------------------------------------------------
 theory_dev_zero)
   run 2 timeout 20 "$deprit" show n_mu --theory /dev/zero

@@ -91,12 +91,14 @@ void latex_document(const LatexOptions& o, bool quiet) {
   namespace fs = std::filesystem;
   const fs::path out = o.out.empty() ? fs::path(o.theory).replace_filename("theory.tex") : fs::path(o.out);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  const DirectoryLock lock(dir);
-  remove_stale_temporaries(dir);
+  // The document first (seconds, writing nothing), so that a bad theory is reported as
+  // itself even while another run holds the directory.
   const SeriesDocument doc = read_series_file(o.theory, theory_limit(o.max_theory_mb));
   DocumentOptions options;
   options.brief = o.brief;
   const std::string tex = theory_latex_document(doc, options, o.theory);
+  const DirectoryLock lock(dir);
+  remove_stale_temporaries(dir);
   write_file_atomically(out, tex);
   if (!quiet) std::cerr << "deprit: wrote " << out.string() << "\n";
   if (o.no_pdf) return;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
@@ -264,12 +265,19 @@ void one_order(const CompareCommand& c, bool quiet) {
   }
 }
 
-void order_sweep(const CompareCommand& c, bool quiet) {
+struct OrderRange {
   int first = 0, last = 0;
+};
+OrderRange parse_orders(const std::string& orders) {
+  OrderRange r;
   char dots[3] = {0, 0, 0};
-  if (std::sscanf(c.orders.c_str(), "%d%2[.]%d", &first, dots, &last) != 3 || std::string(dots) != ".." || first < 1 ||
-      last < first || last > 30)
-    throw std::invalid_argument("--orders expects A..B with 1 <= A <= B <= 30, got '" + c.orders + "'");
+  if (std::sscanf(orders.c_str(), "%d%2[.]%d", &r.first, dots, &r.last) != 3 || std::string(dots) != ".." ||
+      r.first < 1 || r.last < r.first || r.last > 30)
+    throw std::invalid_argument("--orders expects A..B with 1 <= A <= B <= 30, got '" + orders + "'");
+  return r;
+}
+
+void order_sweep(const CompareCommand& c, OrderRange orders, bool quiet) {
   const fs::path dir(c.out);
   std::ostringstream csv;
   csv << "order,max_abs_mu,max_abs_nu,max_abs_lambda,max_rel_M,max_rel_L\n";
@@ -279,7 +287,7 @@ void order_sweep(const CompareCommand& c, bool quiet) {
   if (!quiet) std::cerr << "deprit: integrating " << c.options.periods << " periods of " << c.options.case_name << " ("
                         << to_string(resolved_reference(c.options)) << " reference)...\n";
   const ReferenceIntegration reference = integrate_reference(c.options);
-  for (int order = first; order <= last; ++order) {
+  for (int order = orders.first; order <= orders.last; ++order) {
     CompareCommand one = c;
     one.options.order = order;
     if (!quiet) std::cerr << "deprit: order " << order << "...\n";
@@ -312,13 +320,15 @@ void order_sweep(const CompareCommand& c, bool quiet) {
 void run_compare(const CompareCommand& command, bool quiet) {
   CompareCommand c = command;
   c.options.reference = parse_reference(c.reference);
-  // Before the integration, which may take minutes: one writer per output directory.
+  const std::optional<OrderRange> orders = c.orders.empty() ? std::nullopt : std::optional(parse_orders(c.orders));
+  // After the arguments are known good (a bad one is reported as itself, not as another run's
+  // lock) and before the integration, which may take minutes: one writer per output directory.
   const DirectoryLock lock(c.out);
   remove_stale_temporaries(c.out);
-  if (c.orders.empty())
+  if (!orders)
     one_order(c, quiet);
   else
-    order_sweep(c, quiet);
+    order_sweep(c, *orders, quiet);
 }
 
 }  // namespace deprit::cli
